@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.25)
+project(fbverify VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(FloatingPointFlags)
+fbv_refuse_unsafe_math()
+# Project-wide: tests and benchmarks are built with exactly the release binary's FP flags.
+add_compile_options(${FBV_FP_FLAGS} -Wall -Wextra)
+
+option(FBV_BUILD_TESTS "Build the test suite" ON)
+option(FBV_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(OpenSSL REQUIRED)
+
+configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/fbv/version.hpp @ONLY)
+
+# The trusted core: interval type, rigorous elementary functions. Kept as its own library so
+# that what must be audited is visible in the build.
+add_library(fbv_core STATIC
+  src/core/interval.cpp
+  src/core/selftest.cpp)
+target_include_directories(fbv_core PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(fbv_core PUBLIC Eigen3::Eigen Boost::headers)
+
+add_executable(fbverify
+  src/cli/main.cpp
+  src/cli/commands.cpp
+  src/cli/cmd_selftest.cpp)
+target_include_directories(fbverify PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(fbverify PRIVATE fbv_core CLI11::CLI11 fmt::fmt)
+
+if(FBV_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(FBV_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

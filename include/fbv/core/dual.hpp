@@ -1,0 +1,275 @@
+// Forward-mode dual numbers: a value and its gradient with respect to N variables (N fixed or
+// Eigen::Dynamic). Over T = Interval, evaluating f on Dual<Interval> seeded on a box gives an
+// enclosure of f and of its gradient (for nonsmooth abs/min/max: of Clarke's generalized
+// gradient) at EVERY point of the box — what mean-value forms and monotonicity tests need.
+#pragma once
+
+#include <Eigen/Core>
+#include <type_traits>
+
+#include "fbv/core/eigen.hpp"
+#include "fbv/core/interval.hpp"
+#include "fbv/core/scalar.hpp"
+
+namespace fbv {
+
+template <class T, int N = Eigen::Dynamic>
+class Dual {
+ public:
+  using Scalar = T;
+  using Gradient = Eigen::Matrix<T, N, 1>;
+
+  Dual() : Dual(T(0.0)) {}
+  Dual(double v) : Dual(T(v)) {}  // NOLINT(google-explicit-constructor): constants
+  template <class U = T, std::enable_if_t<!std::is_same_v<U, double>, int> = 0>
+  Dual(const T& v) : v_(v) {  // NOLINT(google-explicit-constructor)
+    zero_gradient();
+  }
+  Dual(const T& v, Gradient d) : v_(v), d_(std::move(d)) {}
+
+  // The i-th of n independent variables, with value v.
+  static Dual variable(const T& v, int i, int n = N) {
+    Gradient d = Gradient::Zero(n);
+    d[i] = T(1.0);
+    return Dual(v, std::move(d));
+  }
+
+  const T& value() const { return v_; }
+  // An empty gradient (dynamic size only) stands for zero: a constant.
+  const Gradient& gradient() const { return d_; }
+  bool is_constant() const { return d_.size() == 0; }
+
+ private:
+  void zero_gradient() {
+    if constexpr (N != Eigen::Dynamic) d_.setZero();
+  }
+  T v_;
+  Gradient d_;
+};
+
+namespace detail {
+
+// a*da + b*db where an empty gradient is zero (constants of dynamic size).
+template <class T, int N>
+typename Dual<T, N>::Gradient combine(const T& a, const typename Dual<T, N>::Gradient& da,
+                                      const T& b, const typename Dual<T, N>::Gradient& db) {
+  if (da.size() == 0) return db * b;
+  if (db.size() == 0) return da * a;
+  return da * a + db * b;
+}
+
+template <class T, int N>
+typename Dual<T, N>::Gradient hull(const typename Dual<T, N>::Gradient& a,
+                                   const typename Dual<T, N>::Gradient& b) {
+  const auto n = std::max(a.size(), b.size());
+  typename Dual<T, N>::Gradient r(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const T ai = a.size() ? a[i] : T(0.0), bi = b.size() ? b[i] : T(0.0);
+    r[i] = fbv::hull(ai, bi);
+  }
+  return r;
+}
+
+// Chain rule for a unary function: value f, derivative df at the argument.
+template <class T, int N>
+Dual<T, N> chain(const Dual<T, N>& x, const T& f, const T& df) {
+  return Dual<T, N>(f, x.gradient() * df);
+}
+
+}  // namespace detail
+
+template <class T, int N>
+Dual<T, N> operator+(const Dual<T, N>& x, const Dual<T, N>& y) {
+  return Dual<T, N>(x.value() + y.value(), detail::combine<T, N>(T(1.0), x.gradient(), T(1.0), y.gradient()));
+}
+template <class T, int N>
+Dual<T, N> operator-(const Dual<T, N>& x, const Dual<T, N>& y) {
+  return Dual<T, N>(x.value() - y.value(), detail::combine<T, N>(T(1.0), x.gradient(), T(-1.0), y.gradient()));
+}
+template <class T, int N>
+Dual<T, N> operator-(const Dual<T, N>& x) {
+  return Dual<T, N>(-x.value(), -x.gradient());
+}
+template <class T, int N>
+Dual<T, N> operator+(const Dual<T, N>& x) {
+  return x;
+}
+template <class T, int N>
+Dual<T, N> operator*(const Dual<T, N>& x, const Dual<T, N>& y) {
+  return Dual<T, N>(x.value() * y.value(),
+                    detail::combine<T, N>(y.value(), x.gradient(), x.value(), y.gradient()));
+}
+// d(x/y) = (dx - (x/y) dy) / y: the quotient form keeps the interval dependency small.
+template <class T, int N>
+Dual<T, N> operator/(const Dual<T, N>& x, const Dual<T, N>& y) {
+  const T q = x.value() / y.value();
+  const T inv = T(1.0) / y.value();
+  return Dual<T, N>(q, detail::combine<T, N>(inv, x.gradient(), -(q * inv), y.gradient()));
+}
+// Mixed operations with a scalar of the value type (a double converts to it).
+template <class T, int N>
+Dual<T, N> operator+(const Dual<T, N>& x, const std::type_identity_t<T>& c) {
+  return Dual<T, N>(x.value() + c, x.gradient());
+}
+template <class T, int N>
+Dual<T, N> operator+(const std::type_identity_t<T>& c, const Dual<T, N>& x) {
+  return x + c;
+}
+template <class T, int N>
+Dual<T, N> operator-(const Dual<T, N>& x, const std::type_identity_t<T>& c) {
+  return Dual<T, N>(x.value() - c, x.gradient());
+}
+template <class T, int N>
+Dual<T, N> operator-(const std::type_identity_t<T>& c, const Dual<T, N>& x) {
+  return Dual<T, N>(c - x.value(), -x.gradient());
+}
+template <class T, int N>
+Dual<T, N> operator*(const Dual<T, N>& x, const std::type_identity_t<T>& c) {
+  return Dual<T, N>(x.value() * c, x.gradient() * c);
+}
+template <class T, int N>
+Dual<T, N> operator*(const std::type_identity_t<T>& c, const Dual<T, N>& x) {
+  return x * c;
+}
+template <class T, int N>
+Dual<T, N> operator/(const Dual<T, N>& x, const std::type_identity_t<T>& c) {
+  return Dual<T, N>(x.value() / c, x.gradient() / c);
+}
+template <class T, int N>
+Dual<T, N> operator/(const std::type_identity_t<T>& c, const Dual<T, N>& x) {
+  return Dual<T, N>(c) / x;
+}
+
+template <class T, int N>
+Dual<T, N>& operator+=(Dual<T, N>& x, const Dual<T, N>& y) { return x = x + y; }
+template <class T, int N>
+Dual<T, N>& operator-=(Dual<T, N>& x, const Dual<T, N>& y) { return x = x - y; }
+template <class T, int N>
+Dual<T, N>& operator*=(Dual<T, N>& x, const Dual<T, N>& y) { return x = x * y; }
+template <class T, int N>
+Dual<T, N>& operator/=(Dual<T, N>& x, const Dual<T, N>& y) { return x = x / y; }
+
+template <class T, int N>
+Dual<T, N> sqr(const Dual<T, N>& x) {
+  return detail::chain(x, sqr(x.value()), T(2.0) * x.value());
+}
+template <class T, int N>
+Dual<T, N> pow(const Dual<T, N>& x, int n) {
+  if (n == 0) return Dual<T, N>(T(1.0));
+  return detail::chain(x, pow(x.value(), n), T(double(n)) * pow(x.value(), n - 1));
+}
+template <class T, int N>
+Dual<T, N> sqrt(const Dual<T, N>& x) {
+  const T r = sqrt(x.value());
+  return detail::chain(x, r, T(1.0) / (T(2.0) * r));
+}
+template <class T, int N>
+Dual<T, N> exp(const Dual<T, N>& x) {
+  const T e = exp(x.value());
+  return detail::chain(x, e, e);
+}
+template <class T, int N>
+Dual<T, N> log(const Dual<T, N>& x) {
+  return detail::chain(x, log(x.value()), T(1.0) / x.value());
+}
+template <class T, int N>
+Dual<T, N> sin(const Dual<T, N>& x) {
+  const auto sc = sincos(x.value());
+  return detail::chain(x, sc.sin, sc.cos);
+}
+template <class T, int N>
+Dual<T, N> cos(const Dual<T, N>& x) {
+  const auto sc = sincos(x.value());
+  return detail::chain(x, sc.cos, -sc.sin);
+}
+template <class T, int N>
+SinCosOf<Dual<T, N>> sincos(const Dual<T, N>& x) {
+  const auto sc = sincos(x.value());
+  return {detail::chain(x, sc.sin, sc.cos), detail::chain(x, sc.cos, -sc.sin)};
+}
+template <class T, int N>
+Dual<T, N> tan(const Dual<T, N>& x) {
+  const T t = tan(x.value());
+  return detail::chain(x, t, T(1.0) + sqr(t));
+}
+
+// |x|: on a box where x changes sign the derivative is enclosed by [-1, 1] * dx.
+template <class T, int N>
+Dual<T, N> abs(const Dual<T, N>& x) {
+  if constexpr (std::is_same_v<T, Interval>) {
+    const Interval& v = x.value();
+    if (v.lower() >= 0.0 && v.upper() > 0.0) return x;
+    if (v.upper() <= 0.0 && v.lower() < 0.0) return -x;
+    return detail::chain(x, abs(v), Interval(-1.0, 1.0));
+  } else {
+    return x.value() < T(0.0) ? -x : x;
+  }
+}
+
+// min/max: where the order of x and y is not certain on the box, the gradient is the hull of
+// both (an enclosure of Clarke's gradient, the convex hull of the active gradients).
+template <class T, int N>
+Dual<T, N> min(const Dual<T, N>& x, const Dual<T, N>& y) {
+  if constexpr (std::is_same_v<T, Interval>) {
+    if (certainly_le(x.value(), y.value())) return x;
+    if (certainly_le(y.value(), x.value())) return y;
+    return Dual<T, N>(min(x.value(), y.value()), detail::hull<T, N>(x.gradient(), y.gradient()));
+  } else {
+    return y.value() < x.value() ? y : x;
+  }
+}
+template <class T, int N>
+Dual<T, N> max(const Dual<T, N>& x, const Dual<T, N>& y) {
+  return -min(-x, -y);
+}
+
+// Relational operators on values, for Eigen (same "possibly" meaning as on Interval).
+template <class T, int N>
+bool operator<(const Dual<T, N>& x, const Dual<T, N>& y) { return x.value() < y.value(); }
+template <class T, int N>
+bool operator<=(const Dual<T, N>& x, const Dual<T, N>& y) { return x.value() <= y.value(); }
+template <class T, int N>
+bool operator>(const Dual<T, N>& x, const Dual<T, N>& y) { return x.value() > y.value(); }
+template <class T, int N>
+bool operator>=(const Dual<T, N>& x, const Dual<T, N>& y) { return x.value() >= y.value(); }
+
+template <class T, int N>
+Dual<T, N> abs2(const Dual<T, N>& x) { return sqr(x); }
+template <class T, int N>
+const Dual<T, N>& real(const Dual<T, N>& x) { return x; }
+template <class T, int N>
+const Dual<T, N>& conj(const Dual<T, N>& x) { return x; }
+
+}  // namespace fbv
+
+namespace Eigen {
+template <class T, int N>
+struct NumTraits<fbv::Dual<T, N>> : GenericNumTraits<fbv::Dual<T, N>> {
+  using Real = fbv::Dual<T, N>;
+  using NonInteger = fbv::Dual<T, N>;
+  using Nested = fbv::Dual<T, N>;
+  using Literal = fbv::Dual<T, N>;
+  enum {
+    IsComplex = 0,
+    IsInteger = 0,
+    IsSigned = 1,
+    RequireInitialization = 1,
+    ReadCost = 1,
+    AddCost = 16,
+    MulCost = 32
+  };
+  static inline Real epsilon() { return Real(NumTraits<T>::epsilon()); }
+  static inline Real dummy_precision() { return Real(NumTraits<T>::dummy_precision()); }
+  static inline Real highest() { return Real(NumTraits<T>::highest()); }
+  static inline Real lowest() { return Real(NumTraits<T>::lowest()); }
+  static inline int digits10() { return NumTraits<T>::digits10(); }
+};
+template <class T, int N, typename BinaryOp>
+struct ScalarBinaryOpTraits<fbv::Dual<T, N>, double, BinaryOp> {
+  using ReturnType = fbv::Dual<T, N>;
+};
+template <class T, int N, typename BinaryOp>
+struct ScalarBinaryOpTraits<double, fbv::Dual<T, N>, BinaryOp> {
+  using ReturnType = fbv::Dual<T, N>;
+};
+}  // namespace Eigen

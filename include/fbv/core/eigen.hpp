@@ -1,0 +1,50 @@
+// Lets fbv::Interval be an Eigen scalar: matrices of intervals support +, -, *, products and
+// LLT. Eigen's LLT on intervals is an interval Cholesky: because `<=` means "possibly", a pivot
+// that may be <= 0 stops it, so success proves every symmetric member positive definite.
+#pragma once
+
+#include <Eigen/Core>
+#include <cfloat>
+
+#include "fbv/core/interval.hpp"
+
+namespace Eigen {
+
+template <>
+struct NumTraits<fbv::Interval> : GenericNumTraits<fbv::Interval> {
+  using Real = fbv::Interval;
+  using NonInteger = fbv::Interval;
+  using Nested = fbv::Interval;
+  using Literal = fbv::Interval;
+  enum {
+    IsComplex = 0,
+    IsInteger = 0,
+    IsSigned = 1,
+    RequireInitialization = 1,
+    ReadCost = 2,
+    AddCost = 8,
+    MulCost = 16
+  };
+  static inline Real epsilon() { return Real(DBL_EPSILON); }
+  static inline Real dummy_precision() { return Real(1e-12); }
+  static inline Real highest() { return Real(DBL_MAX); }
+  static inline Real lowest() { return Real(-DBL_MAX); }
+  static inline int digits10() { return DBL_DIG; }
+};
+
+}  // namespace Eigen
+
+namespace fbv {
+
+// Eigen looks these up by ADL (numext::abs2, real, conj, imag).
+inline Interval abs2(const Interval& x) { return sqr(x); }
+inline const Interval& real(const Interval& x) { return x; }
+inline const Interval& conj(const Interval& x) { return x; }
+inline Interval imag(const Interval&) { return Interval(0.0); }
+
+template <int Rows, int Cols>
+using IntervalMatrix = Eigen::Matrix<Interval, Rows, Cols>;
+using IntervalMatrixX = Eigen::Matrix<Interval, Eigen::Dynamic, Eigen::Dynamic>;
+using IntervalVectorX = Eigen::Matrix<Interval, Eigen::Dynamic, 1>;
+
+}  // namespace fbv

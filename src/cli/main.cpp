@@ -1,0 +1,33 @@
+// fbverify command line: parses arguments and dispatches to one command per file in src/cli/.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "fbv/exit_codes.hpp"
+#include "fbv/version.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"fbverify: certified PID gains for manipulators on flexible, suspended bases"};
+  app.set_version_flag("--version", std::string("fbverify ") + fbv::kVersion);
+  app.require_subcommand(0, 1);
+  fbv::cli::register_commands(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "fbverify: " << e.what() << " (see fbverify --help)\n";
+    return fbv::exit_code::kBadInput;
+  }
+  try {
+    return fbv::cli::run_selected(app);
+  } catch (const std::exception& e) {
+    std::cerr << "fbverify: internal error: " << e.what() << "\n";
+    return fbv::exit_code::kInternal;
+  }
+}
