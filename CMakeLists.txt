@@ -32,19 +32,26 @@ configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/fbv/ve
 
 # The trusted core: interval type, rigorous elementary functions. Kept as its own library so
 # that what must be audited is visible in the build.
-add_library(fbv_core STATIC
-  src/core/interval.cpp
-  src/core/selftest.cpp)
+file(GLOB FBV_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
+add_library(fbv_core STATIC ${FBV_CORE_SOURCES})
 target_include_directories(fbv_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(fbv_core PUBLIC Eigen3::Eigen Boost::headers)
 
-add_executable(fbverify
-  src/cli/main.cpp
-  src/cli/commands.cpp
-  src/cli/cmd_selftest.cpp)
+# Everything above the core: models, dynamics, constants, certification. One folder per layer.
+file(GLOB FBV_SOURCES CONFIGURE_DEPENDS
+  src/io/*.cpp src/model/*.cpp src/dynamics/*.cpp src/bnb/*.cpp src/constants/*.cpp src/certify/*.cpp
+  src/report/*.cpp)
+add_library(fbv STATIC ${FBV_SOURCES} src/empty.cpp)
+target_include_directories(fbv PUBLIC ${urdfdom_INCLUDE_DIRS})
+find_library(TINYXML_LIBRARY tinyxml REQUIRED)
+target_link_libraries(fbv PUBLIC fbv_core TBB::tbb yaml-cpp ${urdfdom_LIBRARIES} ${TINYXML_LIBRARY}
+  nlohmann_json::nlohmann_json fmt::fmt OpenSSL::Crypto)
+
+file(GLOB FBV_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
+add_executable(fbverify ${FBV_CLI_SOURCES})
 target_include_directories(fbverify PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(fbverify PRIVATE fbv_core CLI11::CLI11 fmt::fmt)
+target_link_libraries(fbverify PRIVATE fbv CLI11::CLI11)
 
 if(FBV_BUILD_TESTS)
   enable_testing()

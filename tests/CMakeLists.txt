@@ -14,6 +14,13 @@ function(fbv_add_test_suite name)
     PROPERTIES ENVIRONMENT "FBV_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endfunction()
 
-fbv_add_test_suite(core_tests
-  SOURCES core/interval_basic_test.cpp
-  LIBS fbv_core TBB::tbb ${MPFI_LIBRARY} ${MPFR_LIBRARY} ${GMP_LIBRARY})
+set(ORACLE_LIBS ${MPFI_LIBRARY} ${MPFR_LIBRARY} ${GMP_LIBRARY})
+find_package(orocos_kdl QUIET)
+file(GLOB CORE_TEST_SOURCES CONFIGURE_DEPENDS core/*.cpp)
+fbv_add_test_suite(core_tests SOURCES ${CORE_TEST_SOURCES} LIBS fbv_core TBB::tbb ${ORACLE_LIBS})
+foreach(layer io model dynamics bnb constants certify report cli)
+  file(GLOB layer_sources CONFIGURE_DEPENDS ${layer}/*.cpp)
+  if(layer_sources)
+    fbv_add_test_suite(${layer}_tests SOURCES ${layer_sources} LIBS fbv ${ORACLE_LIBS})
+  endif()
+endforeach()

@@ -1,0 +1,91 @@
+// A robot as fbverify reasons about it: the rigid-body model (passive coordinates first, then
+// the active arm joints), the suspension K_s(x_p), B_s(x_p), the spring preload, and the domain
+// D on which every bound is claimed. Loaded from a model file (docs/model-format.md).
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "fbv/core/interval.hpp"
+#include "fbv/model/expression.hpp"
+#include "fbv/model/rigid_body_model.hpp"
+
+namespace fbv {
+
+enum class CoordinateRole { kPassive, kActive };
+
+struct Coordinate {
+  std::string name;  // passive joint name from the model file, or the URDF joint name
+  CoordinateRole role = CoordinateRole::kActive;
+  JointType type = JointType::kRevolute;
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // for display; the model holds the enclosure
+  Interval range;   // the domain D along this coordinate (outward-rounded doubles)
+  std::string range_source;  // "model file", "URDF limit", "continuous joint: [-pi, pi]"
+};
+
+struct LockedJoint {
+  std::string name;
+  Interval value;
+};
+
+// K_s(x_p) and B_s(x_p): n_p x n_p matrices of expressions over the passive coordinates (in
+// model order), possibly non-symmetric (quadratic forms only see the symmetric part).
+struct Suspension {
+  int n = 0;
+  std::vector<Expression> stiffness;  // row-major n x n
+  std::vector<Expression> damping;    // row-major n x n
+  std::filesystem::path file;          // where the entries came from (the model file if inline)
+
+  template <class S>
+  MatrixX<S> stiffness_at(std::span<const S> x_p) const {
+    return evaluate_matrix(stiffness, x_p);
+  }
+  template <class S>
+  MatrixX<S> damping_at(std::span<const S> x_p) const {
+    return evaluate_matrix(damping, x_p);
+  }
+
+ private:
+  template <class S>
+  MatrixX<S> evaluate_matrix(const std::vector<Expression>& entries, std::span<const S> x_p) const {
+    MatrixX<S> m(n, n);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) m(i, j) = entries[i * n + j].template evaluate<S>(x_p);
+    return m;
+  }
+};
+
+struct RobotModel {
+  std::string name;                     // the URDF robot name
+  std::filesystem::path model_file;
+  std::filesystem::path urdf_file;
+  std::vector<std::filesystem::path> input_files;  // every file the model was read from
+
+  Model rigid;                          // coordinates 0..n_passive-1 passive, then active
+  std::vector<Coordinate> coordinates;  // in q order
+  int n_passive = 0;
+  int n_active = 0;
+  std::vector<LockedJoint> locked;
+  std::map<std::string, Interval> link_masses;  // after merging fixed/locked links, by URDF link
+  Interval total_mass;
+
+  // Coordinates whose constant weight term the spring preload cancels (METHOD.md, "Preload"):
+  // for a translational passive coordinate that moves the whole system, dP_g/dx_i is the
+  // constant total weight along its axis; the preload removes exactly that constant.
+  std::vector<int> weight_cancelled;
+  std::vector<Interval> cancelled_weight;  // the constant removed from g, per entry above
+
+  Suspension suspension;
+  std::map<std::string, Interval> parameters;
+
+  int nq() const { return n_passive + n_active; }
+  std::vector<Interval> domain() const;
+  int coordinate_index(const std::string& name) const;  // -1 if unknown
+};
+
+// Reads a model file. Throws InputError (file, line, what to do) on any problem with the input.
+RobotModel load_robot_model(const std::filesystem::path& model_file);
+
+}  // namespace fbv

@@ -1,0 +1,55 @@
+// Reads a URDF file: urdfdom validates the structure (the tree, joint kinds, limits), and the
+// decimal text of every number that enters a bound (origins, axes, masses, inertias, limits) is
+// re-read from the XML and enclosed rigorously (urdfdom keeps only rounded doubles and turns
+// rpy into a rounded quaternion).
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fbv/model/rigid_body_model.hpp"
+
+namespace fbv {
+
+struct UrdfLink {
+  std::string name;
+  Inertia<Interval> inertia;  // in the link frame; zero when the link has no <inertial>
+  int line = 0;
+};
+
+struct UrdfJoint {
+  enum class Kind { kRevolute, kContinuous, kPrismatic, kFixed };
+  std::string name;
+  Kind kind = Kind::kFixed;
+  std::string parent, child;
+  Placement<Interval> origin;  // joint frame in the parent link frame
+  Vector3<Interval> axis;      // unit (normalised enclosure); (1, 0, 0) when absent, as URDF says
+  std::optional<Interval> lower, upper;  // <limit> of revolute/prismatic joints
+  int line = 0;
+};
+
+struct UrdfRobot {
+  std::string name;
+  std::filesystem::path file;
+  std::string root_link;
+  std::map<std::string, UrdfLink> links;
+  std::vector<UrdfJoint> joints;  // document order
+
+  const UrdfJoint* joint(const std::string& name) const;
+  std::vector<const UrdfJoint*> children_of(const std::string& link) const;
+};
+
+// Throws InputError naming the file and line: unreadable file, malformed XML, xacro input (with
+// the command that expands it), floating/planar/mimic joints, negative mass, non-positive-
+// definite inertia, numbers that are not finite decimals.
+UrdfRobot read_urdf(const std::filesystem::path& file);
+
+// Rotation matrix of URDF roll-pitch-yaw angles: Rz(yaw) * Ry(pitch) * Rx(roll).
+Matrix3<Interval> rotation_from_rpy(const Interval& roll, const Interval& pitch, const Interval& yaw);
+// Rotation by `angle` about the unit `axis` (Rodrigues).
+Matrix3<Interval> rotation_about_axis(const Vector3<Interval>& axis, const Interval& angle);
+
+}  // namespace fbv

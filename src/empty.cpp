@@ -1,0 +1,1 @@
+// Keeps the fbv library non-empty while its layers are added.

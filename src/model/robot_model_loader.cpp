@@ -1,0 +1,382 @@
+// Model file (YAML, docs/model-format.md) → RobotModel: passive virtual joints above the URDF
+// root, the active arm, locked and fixed joints merged into rigid bodies, gravity, preload,
+// suspension matrices and the domain.
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <set>
+
+#include "fbv/io/input_error.hpp"
+#include "fbv/model/robot_model.hpp"
+#include "fbv/model/urdf_reader.hpp"
+#include "fbv/io/yaml_input.hpp"
+
+namespace fbv {
+namespace {
+
+// Merges `child` (expressed in the body frame by `where`) into `body`: masses add, the COM is
+// the mass-weighted mean, rotational inertias are moved to the new COM (parallel axis).
+void merge_inertia(Inertia<Interval>& body, const Inertia<Interval>& child, const Placement<Interval>& where) {
+  const Vector3<Interval> c2 = where.rotation * child.com + where.translation;
+  const Matrix3<Interval> i2 = where.rotation * child.rotational * where.rotation.transpose();
+  const Interval m = body.mass + child.mass;
+  if (m.upper() == 0.0) return;  // two massless bodies
+  const Vector3<Interval> c = (body.com * body.mass + c2 * child.mass) / m;
+  auto shifted = [](const Matrix3<Interval>& i_com, const Interval& mass, const Vector3<Interval>& d) {
+    return Matrix3<Interval>(i_com + (Matrix3<Interval>::Identity() * d.squaredNorm() - d * d.transpose()) * mass);
+  };
+  body.rotational = shifted(body.rotational, body.mass, body.com - c) + shifted(i2, child.mass, c2 - c);
+  body.com = c;
+  body.mass = m;
+}
+
+Placement<Interval> compose(const Placement<Interval>& a, const Placement<Interval>& b) {
+  return {a.rotation * b.rotation, a.rotation * b.translation + a.translation};
+}
+
+Placement<Interval> joint_motion(JointType type, const Vector3<Interval>& axis, const Interval& q) {
+  Placement<Interval> m;
+  if (type == JointType::kRevolute)
+    m.rotation = rotation_about_axis(axis, q);
+  else
+    m.translation = axis * q;
+  return m;
+}
+
+JointType joint_type_of(UrdfJoint::Kind k) {
+  return k == UrdfJoint::Kind::kPrismatic ? JointType::kPrismatic : JointType::kRevolute;
+}
+
+class Loader {
+ public:
+  explicit Loader(const std::filesystem::path& file) : in_(file) {}
+
+  RobotModel load() {
+    RoundingScope rounding;
+    const YAML::Node& root = in_.root();
+    in_.require_map(root, "model file");
+    in_.allow_keys(root, {"urdf", "passive", "active", "locked", "gravity", "preload", "suspension",
+                          "parameters", "name"});
+    model_.model_file = in_.file();
+    model_.input_files.push_back(in_.file());
+    const std::filesystem::path urdf_path = in_.relative_path(in_.require(root, "urdf"));
+    model_.urdf_file = urdf_path;
+    model_.input_files.push_back(urdf_path);
+    urdf_ = read_urdf(urdf_path);
+    model_.name = root["name"] ? in_.text(root["name"]) : urdf_.name;
+
+    read_parameters(root["parameters"]);
+    read_passive(root["passive"]);
+    read_active(in_.require(root, "active"));
+    read_locked(root["locked"]);
+    check_every_moving_joint_is_declared();
+    model_.rigid.gravity = in_.vector3(in_.require(root, "gravity"), "gravity");
+    build_tree();
+    read_preload(root["preload"]);
+    read_suspension(root["suspension"]);
+    return std::move(model_);
+  }
+
+ private:
+  void read_parameters(const YAML::Node& node) {
+    if (!node) return;
+    in_.require_map(node, "parameters");
+    for (const auto& kv : node) model_.parameters[in_.text(kv.first)] = in_.number_or_range(kv.second, "parameter");
+  }
+
+  void read_passive(const YAML::Node& node) {
+    if (!node) return;
+    in_.require_sequence(node, "passive");
+    for (const auto& p : node) {
+      in_.require_map(p, "passive joint");
+      in_.allow_keys(p, {"name", "type", "axis", "range"});
+      Coordinate c;
+      c.name = in_.text(in_.require(p, "name"));
+      c.role = CoordinateRole::kPassive;
+      const std::string type = in_.text(in_.require(p, "type"));
+      if (type == "prismatic")
+        c.type = JointType::kPrismatic;
+      else if (type == "revolute")
+        c.type = JointType::kRevolute;
+      else
+        throw in_.error(p["type"], "passive joint type '" + type + "' is not prismatic or revolute");
+      const Vector3<Interval> axis = in_.vector3(in_.require(p, "axis"), "axis");
+      const Interval norm = sqrt(axis.squaredNorm());
+      if (!certainly_gt(norm, Interval(0.0))) throw in_.error(p["axis"], "axis is zero: give a direction");
+      passive_axes_.push_back(axis / norm);
+      for (int k = 0; k < 3; ++k) c.axis[k] = passive_axes_.back()[k].midpoint();
+      c.range = in_.range(in_.require(p, "range"), "range");
+      c.range_source = "model file";
+      add_coordinate(c, p);
+    }
+    model_.n_passive = static_cast<int>(model_.coordinates.size());
+  }
+
+  void read_active(const YAML::Node& node) {
+    in_.require_sequence(node, "active");
+    if (node.size() == 0) throw in_.error(node, "no active joints: list the arm's actuated URDF joints");
+    for (const auto& a : node) {
+      std::string name;
+      std::optional<Interval> range;
+      if (a.IsScalar()) {
+        name = in_.text(a);
+      } else {
+        in_.require_map(a, "active joint");
+        in_.allow_keys(a, {"name", "range"});
+        name = in_.text(in_.require(a, "name"));
+        if (a["range"]) range = in_.range(a["range"], "range");
+      }
+      const UrdfJoint* j = urdf_.joint(name);
+      if (!j) throw in_.error(a, "no joint '" + name + "' in " + urdf_.file.string() + joint_list());
+      if (j->kind == UrdfJoint::Kind::kFixed)
+        throw in_.error(a, "joint '" + name + "' is fixed in the URDF and cannot be active");
+      Coordinate c;
+      c.name = name;
+      c.role = CoordinateRole::kActive;
+      c.type = joint_type_of(j->kind);
+      for (int k = 0; k < 3; ++k) c.axis[k] = j->axis[k].midpoint();
+      if (range) {
+        c.range = *range;
+        c.range_source = "model file";
+      } else if (j->kind == UrdfJoint::Kind::kContinuous) {
+        c.range = Interval(-Interval::pi().upper(), Interval::pi().upper());
+        c.range_source = "continuous joint: [-pi, pi]";
+      } else if (j->lower && j->upper) {
+        c.range = Interval(j->lower->lower(), j->upper->upper());
+        c.range_source = "URDF limit";
+      } else {
+        throw in_.error(a, "joint '" + name + "' has no <limit lower upper>: give `range: [lo, hi]`");
+      }
+      add_coordinate(c, a);
+    }
+    model_.n_active = static_cast<int>(model_.coordinates.size()) - model_.n_passive;
+  }
+
+  void read_locked(const YAML::Node& node) {
+    if (!node) return;
+    in_.require_map(node, "locked");
+    for (const auto& kv : node) {
+      const std::string name = in_.text(kv.first);
+      const UrdfJoint* j = urdf_.joint(name);
+      if (!j) throw in_.error(kv.first, "no joint '" + name + "' in " + urdf_.file.string() + joint_list());
+      if (model_.coordinate_index(name) >= 0) throw in_.error(kv.first, "joint '" + name + "' is both active and locked");
+      model_.locked.push_back({name, in_.number(kv.second, "locked value")});
+    }
+  }
+
+  void add_coordinate(const Coordinate& c, const YAML::Node& where) {
+    if (model_.coordinate_index(c.name) >= 0) throw in_.error(where, "coordinate '" + c.name + "' is declared twice");
+    model_.coordinates.push_back(c);
+  }
+
+  void check_every_moving_joint_is_declared() const {
+    for (const auto& j : urdf_.joints) {
+      if (j.kind == UrdfJoint::Kind::kFixed || model_.coordinate_index(j.name) >= 0 || locked_value(j.name)) continue;
+      throw InputError({in_.file().string(), 0, 0, "model file"},
+                       "URDF joint '" + j.name + "' (" + urdf_.file.filename().string() + " line " +
+                           std::to_string(j.line) + ") is neither active nor locked: add it to `active:` or to `locked: {" +
+                           j.name + ": 0}`");
+    }
+  }
+
+  const Interval* locked_value(const std::string& name) const {
+    for (const auto& l : model_.locked)
+      if (l.name == name) return &l.value;
+    return nullptr;
+  }
+
+  // Passive chain from the world, then the URDF tree from its root link, merging links attached
+  // by fixed or locked joints into the body they ride on.
+  void build_tree() {
+    Model& m = model_.rigid;
+    for (int k = 0; k < model_.n_passive; ++k) {
+      Model::Joint j;
+      j.name = model_.coordinates[k].name;
+      j.type = model_.coordinates[k].type;
+      j.parent = k - 1;
+      j.axis = passive_axes_[k];
+      j.coordinate = k;
+      m.joints.push_back(j);
+      m.bodies.emplace_back();
+    }
+    const int root_body = model_.n_passive - 1;  // -1: the root link is the fixed world
+    attach_link(urdf_.root_link, root_body, Placement<Interval>{});
+    model_.total_mass = Interval(0.0);
+    for (const auto& [name, mass] : model_.link_masses) model_.total_mass += mass;
+  }
+
+  void attach_link(const std::string& link, int body, const Placement<Interval>& in_body) {
+    const UrdfLink& l = urdf_.links.at(link);
+    model_.link_masses[link] = l.inertia.mass;
+    if (body >= 0) merge_inertia(model_.rigid.bodies[body], l.inertia, in_body);
+    for (const UrdfJoint* j : urdf_.children_of(link)) {
+      const Placement<Interval> joint_frame = compose(in_body, j->origin);
+      const int coordinate = model_.coordinate_index(j->name);
+      if (coordinate >= 0) {
+        Model::Joint mj;
+        mj.name = j->name;
+        mj.type = joint_type_of(j->kind);
+        mj.parent = body;
+        mj.placement = joint_frame;
+        mj.axis = j->axis;
+        mj.coordinate = coordinate;
+        model_.rigid.joints.push_back(mj);
+        model_.rigid.bodies.emplace_back();
+        attach_link(j->child, model_.rigid.nq() - 1, Placement<Interval>{});
+      } else if (const Interval* value = locked_value(j->name)) {
+        attach_link(j->child, body, compose(joint_frame, joint_motion(joint_type_of(j->kind), j->axis, *value)));
+      } else {
+        attach_link(j->child, body, joint_frame);  // fixed
+      }
+    }
+  }
+
+  // The preload cancels the constant weight term of translational passive coordinates that
+  // carry the whole robot (prismatic joints before any revolute one): there dP_g/dx_i is
+  // -total_mass * (gravity . axis), independent of the configuration.
+  void read_preload(const YAML::Node& node) {
+    if (model_.n_passive == 0) {
+      if (node) throw in_.error(node, "`preload:` needs passive coordinates");
+      return;
+    }
+    if (!node)
+      throw InputError({in_.file().string(), 0, 0, "model file"},
+                       "missing `preload:`: say which translational passive coordinates the spring "
+                       "preload relieves of the weight, e.g. `preload: {cancel_weight: [z]}`, or "
+                       "`preload: {cancel_weight: []}` for none");
+    in_.require_map(node, "preload");
+    in_.allow_keys(node, {"cancel_weight"});
+    const YAML::Node list = in_.require(node, "cancel_weight");
+    in_.require_sequence(list, "cancel_weight");
+    for (const auto& item : list) {
+      const std::string name = in_.text(item);
+      const int k = model_.coordinate_index(name);
+      if (k < 0 || k >= model_.n_passive) throw in_.error(item, "'" + name + "' is not a passive coordinate");
+      for (int i = 0; i <= k; ++i)
+        if (model_.coordinates[i].type != JointType::kPrismatic)
+          throw in_.error(item, "'" + name + "' comes after the revolute passive joint '" + model_.coordinates[i].name +
+                                    "': its weight term is not constant, so a preload cannot cancel it");
+      model_.weight_cancelled.push_back(k);
+      model_.cancelled_weight.push_back(-(model_.total_mass * model_.rigid.gravity.dot(passive_axes_[k])));
+    }
+  }
+
+  void read_suspension(const YAML::Node& node) {
+    const int n = model_.n_passive;
+    if (n == 0) {
+      if (node) throw in_.error(node, "`suspension:` needs passive coordinates");
+      return;
+    }
+    if (!node)
+      throw InputError({in_.file().string(), 0, 0, "model file"},
+                       "missing `suspension:` (stiffness and damping over the passive coordinates)");
+    in_.require_map(node, "suspension");
+    in_.allow_keys(node, {"file", "coordinates", "stiffness", "damping"});
+    Suspension& s = model_.suspension;
+    s.n = n;
+    std::vector<std::string> model_names;
+    for (int i = 0; i < n; ++i) model_names.push_back(model_.coordinates[i].name);
+
+    YamlInput* source = &in_;
+    std::optional<YamlInput> external;
+    YAML::Node matrices = node;
+    // Entry (i, j) of the model-ordered matrix is entry (order[i], order[j]) of the source.
+    std::vector<int> order(n);
+    std::vector<std::string> variables = model_names;
+    for (int i = 0; i < n; ++i) order[i] = i;
+    std::map<std::string, Interval> parameters;
+
+    if (node["file"]) {
+      const std::filesystem::path path = in_.relative_path(node["file"]);
+      external.emplace(path);
+      source = &*external;
+      model_.input_files.push_back(path);
+      s.file = path;
+      matrices = external->root();
+      source->require_map(matrices, "suspension file");
+      if (const YAML::Node p = matrices["parameters"]) {
+        source->require_map(p, "parameters");
+        for (const auto& kv : p) parameters[source->text(kv.first)] = source->number_or_range(kv.second, "parameter");
+      }
+      const YAML::Node file_coords = source->require(matrices, "coordinates");
+      source->require_sequence(file_coords, "coordinates");
+      if (static_cast<int>(file_coords.size()) != n)
+        throw source->error(file_coords, "the file has " + std::to_string(file_coords.size()) +
+                                             " coordinates but the model has " + std::to_string(n) + " passive ones");
+      std::map<std::string, std::string> to_model;  // file name -> passive coordinate name
+      if (const YAML::Node map = node["coordinates"]) {
+        in_.require_map(map, "coordinates");
+        for (const auto& kv : map) to_model[in_.text(kv.first)] = in_.text(kv.second);
+      }
+      for (int f = 0; f < n; ++f) {
+        const std::string file_name = source->text(file_coords[f]);
+        const std::string model_name = to_model.count(file_name) ? to_model[file_name] : file_name;
+        const auto it = std::find(model_names.begin(), model_names.end(), model_name);
+        if (it == model_names.end())
+          throw in_.error(node["coordinates"] ? node["coordinates"] : node,
+                          "suspension coordinate '" + file_name + "' maps to '" + model_name +
+                              "', which is not a passive coordinate: map it with `coordinates: {" + file_name + ": <passive name>}`");
+        const int i = static_cast<int>(it - model_names.begin());
+        order[i] = f;
+        variables[i] = file_name;
+      }
+    } else {
+      s.file = in_.file();
+    }
+    for (const auto& [k, v] : model_.parameters) parameters[k] = v;  // the model file overrides
+    s.stiffness = read_matrix(*source, source->require(matrices, "stiffness"), "stiffness", order, variables, parameters);
+    s.damping = read_matrix(*source, source->require(matrices, "damping"), "damping", order, variables, parameters);
+  }
+
+  std::vector<Expression> read_matrix(YamlInput& src, const YAML::Node& rows, const std::string& what,
+                                      const std::vector<int>& order, const std::vector<std::string>& variables,
+                                      const std::map<std::string, Interval>& parameters) {
+    const int n = static_cast<int>(order.size());
+    src.require_sequence(rows, what);
+    if (static_cast<int>(rows.size()) != n)
+      throw src.error(rows, what + " has " + std::to_string(rows.size()) + " rows, expected " + std::to_string(n));
+    for (const auto& r : rows) {
+      src.require_sequence(r, what + " row");
+      if (static_cast<int>(r.size()) != n)
+        throw src.error(r, what + " row has " + std::to_string(r.size()) + " entries, expected " + std::to_string(n));
+    }
+    std::vector<Expression> out;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        const YAML::Node e = rows[order[i]][order[j]];
+        SourceLocation where = src.location(e);
+        where.context = what + "[" + std::to_string(order[i]) + "][" + std::to_string(order[j]) + "]";
+        out.push_back(Expression::parse(src.text(e), variables, parameters, where));
+      }
+    return out;
+  }
+
+  std::string joint_list() const {
+    std::string s = " (its joints:";
+    for (const auto& j : urdf_.joints) s += " " + j.name;
+    return s + ")";
+  }
+
+  YamlInput in_;
+  UrdfRobot urdf_;
+  RobotModel model_;
+  std::vector<Vector3<Interval>> passive_axes_;
+};
+
+}  // namespace
+
+std::vector<Interval> RobotModel::domain() const {
+  std::vector<Interval> d;
+  for (const auto& c : coordinates) d.push_back(c.range);
+  return d;
+}
+
+int RobotModel::coordinate_index(const std::string& n) const {
+  for (std::size_t i = 0; i < coordinates.size(); ++i)
+    if (coordinates[i].name == n) return static_cast<int>(i);
+  return -1;
+}
+
+RobotModel load_robot_model(const std::filesystem::path& model_file) { return Loader(model_file).load(); }
+
+}  // namespace fbv

@@ -1,0 +1,96 @@
+#include "fbv/bnb/maximize.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "fbv/bnb/function_objective.hpp"
+
+namespace fbv::bnb {
+namespace {
+
+Box box2(double lo0, double hi0, double lo1, double hi1) { return {Interval(lo0, hi0), Interval(lo1, hi1)}; }
+
+// Known maxima: interior smooth, on a box edge, at a kink, periodic with several maxima.
+const auto kBowl = [](auto x) { return -(sqr(x[0] - 0.3) + sqr(x[1] + 0.2)) * 4.0 + 1.0; };
+const auto kRamp = [](auto x) { return x[0] * 2.0 + x[1]; };
+const auto kKink = [](auto x) { return -(abs(x[0] - 0.25) + abs(x[1])) + 3.0; };
+const auto kWaves = [](auto x) { return sin(x[0]) * cos(x[1]) + x[0] * 0.01; };
+
+template <class F>
+void expect_maximum(F f, const Box& domain, double truth, double gap = 1e-6) {
+  auto obj = make_objective(f, 2);
+  Options o;
+  o.relative_gap = gap;
+  const Result r = maximize(obj, domain, o);
+  EXPECT_EQ(r.status, Status::kGapReached);
+  EXPECT_LE(r.lower, truth);
+  EXPECT_GE(r.upper, truth);
+  EXPECT_LE(relative_gap(r.lower, r.upper), gap);
+  EXPECT_NEAR(f(std::vector<double>(r.witness)), truth, 1e-4 * std::max(1.0, std::fabs(truth)));
+}
+
+TEST(BranchAndBound, InteriorMaximum) { expect_maximum(kBowl, box2(-1, 1, -1, 1), 1.0); }
+TEST(BranchAndBound, MaximumOnBoxEdge) { expect_maximum(kRamp, box2(0, 2, -1, 0.5), 4.5); }
+TEST(BranchAndBound, MaximumAtKink) { expect_maximum(kKink, box2(-1, 1, -1, 1), 3.0); }
+// sin(x) cos(y) + 0.01 x on [-7, 7]^2 has many local maxima; the global one is at
+// y = +-pi, x = 3pi/2 + asin(0.01) (where cos x = 0.01).
+double waves_maximum() {
+  const double x = 1.5 * M_PI + std::asin(0.01);
+  return -std::sin(x) + 0.01 * x;
+}
+
+TEST(BranchAndBound, SeveralLocalMaxima) { expect_maximum(kWaves, box2(-7, 7, -7, 7), waves_maximum(), 1e-5); }
+
+TEST(BranchAndBound, MinimizeIsNegatedMaximize) {
+  auto obj = make_objective(kBowl, 2);
+  const Result r = minimize(obj, box2(-1, 1, -1, 1), Options{});
+  // Minimum of the bowl on the square: at the corner (-1, 1): 1 - 4(1.69 + 1.44).
+  const double truth = 1.0 - 4.0 * (1.69 + 1.44);
+  EXPECT_LE(r.lower, truth);
+  EXPECT_GE(r.upper, truth);
+  EXPECT_TRUE(r.cover.minimizing);
+  EXPECT_LE(relative_gap(r.lower, r.upper), 1e-3);
+}
+
+TEST(BranchAndBound, BudgetExhaustedStillEncloses) {
+  auto obj = make_objective(kWaves, 2);
+  Options o;
+  o.relative_gap = 1e-12;
+  o.max_boxes = 50;
+  const Result r = maximize(obj, box2(-7, 7, -7, 7), o);
+  EXPECT_EQ(r.status, Status::kBudgetExhausted);
+  const double truth = waves_maximum();
+  EXPECT_LE(r.lower, truth);
+  EXPECT_GE(r.upper, truth);
+  EXPECT_GT(relative_gap(r.lower, r.upper), 1e-12);
+}
+
+TEST(BranchAndBound, OneAndTwoThreadsAgree) {
+  auto obj = make_objective(kWaves, 2);
+  Options o;
+  o.relative_gap = 1e-7;
+  o.threads = 1;
+  const Result a = maximize(obj, box2(-7, 7, -7, 7), o);
+  o.threads = 2;
+  const Result b = maximize(obj, box2(-7, 7, -7, 7), o);
+  EXPECT_EQ(a.lower, b.lower);
+  EXPECT_EQ(a.upper, b.upper);
+  EXPECT_EQ(a.boxes, b.boxes);
+  EXPECT_EQ(a.cover.splits, b.cover.splits);
+  EXPECT_EQ(a.cover.leaf_bound, b.cover.leaf_bound);
+}
+
+TEST(BranchAndBound, CoverIsACompleteTree) {
+  auto obj = make_objective(kKink, 2);
+  const Result r = maximize(obj, box2(-1, 1, -1, 1), Options{});
+  // In preorder, a full binary tree has one more leaf than internal nodes.
+  std::size_t leaves = 0, internal = 0;
+  for (auto s : r.cover.splits) (s < 0 ? leaves : internal)++;
+  EXPECT_EQ(leaves, internal + 1);
+  EXPECT_EQ(leaves, r.cover.leaf_bound.size());
+  for (double b : r.cover.leaf_bound) EXPECT_LE(b, r.upper);
+}
+
+}  // namespace
+}  // namespace fbv::bnb
