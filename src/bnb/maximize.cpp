@@ -183,13 +183,13 @@ Result maximize(const Objective& f, const Box& domain, const Options& options) {
   double best_estimate = -kInf;
   // A witness counts only through a rigorous evaluation at its point.
   auto try_witness = [&](const std::vector<double>& x) {
-    const double v = f.evaluate(point_box(x)).value.lower();
-    if (v > lower) lower = v, witness = x;
+    const Witness w = f.witness(x);
+    if (w.valid && w.value.lower() > lower) lower = w.value.lower(), witness = w.point;
   };
 
   {
     Evaluation root = f.evaluate(domain);
-    nodes[0].upper = root.value.upper();
+    nodes[0].upper = root.infeasible ? -kInf : root.value.upper();
     open.push({0, nodes[0].upper, domain, std::move(root.gradient)});
     try_witness(witness);
     best_estimate = f.estimate(witness);
@@ -201,6 +201,7 @@ Result maximize(const Objective& f, const Box& domain, const Options& options) {
   result.status = Status::kGapReached;
   std::vector<OpenBox> batch;
   std::vector<SplitResult> splits;
+  if (nodes[0].upper == -kInf) open.pop();  // nothing feasible at all
   while (!open.empty()) {
     const double upper = std::max(open.top().upper, closed_upper);
     const double gap = relative_gap(lower, upper);
@@ -234,10 +235,10 @@ Result maximize(const Objective& f, const Box& domain, const Options& options) {
         const auto id = static_cast<std::int32_t>(nodes.size());
         Node n;
         // A child's bound never needs to exceed its parent's (both are valid on the child).
-        n.upper = std::min(c.eval.value.upper(), parent.upper);
+        n.upper = c.eval.infeasible ? -kInf : std::min(c.eval.value.upper(), parent.upper);
         nodes.push_back(n);
         ++result.boxes;
-        if (c.probe_estimate > best_estimate) best_estimate = c.probe_estimate, new_best = c.probe;
+        if (!c.eval.infeasible && c.probe_estimate > best_estimate) best_estimate = c.probe_estimate, new_best = c.probe;
         if (n.upper <= lower)
           closed_upper = std::max(closed_upper, n.upper);  // pruned: cannot hold the maximum
         else
@@ -280,6 +281,11 @@ class Negated : public Objective {
     return e;
   }
   double estimate(std::span<const double> x) const override { return -f_.estimate(x); }
+  Witness witness(std::span<const double> probe) const override {
+    Witness w = f_.witness(probe);
+    w.value = -w.value;
+    return w;
+  }
 
  private:
   const Objective& f_;

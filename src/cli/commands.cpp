@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "fbv/exit_codes.hpp"
+#include "fbv/io/input_error.hpp"
 
 namespace fbv::cli {
 namespace {
@@ -11,6 +12,9 @@ CommandRunner g_runner;
 
 void register_commands(CLI::App& app) {
   register_selftest(app, g_runner);
+  register_info(app, g_runner);
+  register_eval(app, g_runner);
+  register_constants(app, g_runner);
 }
 
 int run_selected(CLI::App& app) {
@@ -19,6 +23,15 @@ int run_selected(CLI::App& app) {
     return exit_code::kBadInput;
   }
   return g_runner();
+}
+
+int guarded(const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const InputError& e) {
+    std::cerr << "fbverify: " << e.what() << "\n";
+    return exit_code::kBadInput;
+  }
 }
 
 }  // namespace fbv::cli

@@ -6,12 +6,19 @@
 
 namespace fbv::cli {
 
+using CommandRunner = std::function<int()>;
+
 void register_commands(CLI::App& app);
 // Runs the command the user selected; returns the process exit code.
 int run_selected(CLI::App& app);
 
+// Runs a command body, mapping input errors to exit code 3 with a one-line message.
+int guarded(const std::function<int()>& body);
+
 // One registration per command file.
-using CommandRunner = std::function<int()>;
 void register_selftest(CLI::App& app, CommandRunner& runner);
+void register_info(CLI::App& app, CommandRunner& runner);
+void register_eval(CLI::App& app, CommandRunner& runner);
+void register_constants(CLI::App& app, CommandRunner& runner);
 
 }  // namespace fbv::cli

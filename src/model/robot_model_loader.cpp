@@ -292,7 +292,7 @@ class Loader {
       source = &*external;
       model_.input_files.push_back(path);
       s.file = path;
-      matrices = external->root();
+      matrices.reset(external->root());  // reset: operator= would write into `node`
       source->require_map(matrices, "suspension file");
       if (const YAML::Node p = matrices["parameters"]) {
         source->require_map(p, "parameters");

@@ -20,7 +20,9 @@ class Dual {
   using Gradient = Eigen::Matrix<T, N, 1>;
 
   Dual() : Dual(T(0.0)) {}
-  Dual(double v) : Dual(T(v)) {}  // NOLINT(google-explicit-constructor): constants
+  Dual(double v) : v_(T(v)) {  // NOLINT(google-explicit-constructor): constants
+    zero_gradient();
+  }
   template <class U = T, std::enable_if_t<!std::is_same_v<U, double>, int> = 0>
   Dual(const T& v) : v_(v) {  // NOLINT(google-explicit-constructor)
     zero_gradient();
@@ -232,6 +234,24 @@ template <class T, int N>
 bool operator>(const Dual<T, N>& x, const Dual<T, N>& y) { return x.value() > y.value(); }
 template <class T, int N>
 bool operator>=(const Dual<T, N>& x, const Dual<T, N>& y) { return x.value() >= y.value(); }
+
+// Identity of value and gradient (an empty gradient is zero). Eigen skips exact zeros with
+// it, which is then exact for derivatives too.
+template <class T, int N>
+bool operator==(const Dual<T, N>& x, const Dual<T, N>& y) {
+  if (!(x.value() == y.value())) return false;
+  const auto n = std::max(x.gradient().size(), y.gradient().size());
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const T a = x.gradient().size() ? x.gradient()[i] : T(0.0);
+    const T b = y.gradient().size() ? y.gradient()[i] : T(0.0);
+    if (!(a == b)) return false;
+  }
+  return true;
+}
+template <class T, int N>
+bool operator!=(const Dual<T, N>& x, const Dual<T, N>& y) { return !(x == y); }
+template <class T, int N>
+Dual<T, N> imag(const Dual<T, N>&) { return Dual<T, N>(T(0.0)); }
 
 template <class T, int N>
 Dual<T, N> abs2(const Dual<T, N>& x) { return sqr(x); }

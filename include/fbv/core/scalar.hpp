@@ -18,6 +18,8 @@ using std::abs;
 using std::cos;
 using std::exp;
 using std::log;
+using std::max;
+using std::min;
 using std::sin;
 using std::sqrt;
 using std::tan;

@@ -1,0 +1,12 @@
+// JSON form of certified constants (fbverify constants --json, and inside certificates).
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "fbv/constants/constants.hpp"
+
+namespace fbv {
+
+nlohmann::json constants_to_json(const ConstantsReport& report);
+
+}  // namespace fbv

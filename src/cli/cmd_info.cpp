@@ -1,0 +1,58 @@
+// fbverify info MODEL: what fbverify understood of a model file.
+#include <fmt/format.h>
+
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "fbv/exit_codes.hpp"
+#include "fbv/model/robot_model.hpp"
+
+namespace fbv::cli {
+namespace {
+
+std::string type_name(JointType t) { return t == JointType::kPrismatic ? "prismatic" : "revolute"; }
+
+int info(const std::string& path) {
+  const RobotModel m = load_robot_model(path);
+  std::cout << fmt::format("model {}  ({}; URDF {})\n", m.name, m.model_file.string(), m.urdf_file.string());
+  std::cout << fmt::format("\n{:<12} {:<8} {:<10} {:<22} {:<26} {}\n", "coordinate", "role", "type", "axis",
+                           "domain", "from");
+  for (const auto& c : m.coordinates)
+    std::cout << fmt::format("{:<12} {:<8} {:<10} {:<22} {:<26} {}\n", c.name,
+                             c.role == CoordinateRole::kPassive ? "passive" : "active", type_name(c.type),
+                             fmt::format("[{:g}, {:g}, {:g}]", c.axis[0], c.axis[1], c.axis[2]),
+                             fmt::format("[{:.8g}, {:.8g}]", c.range.lower(), c.range.upper()), c.range_source);
+  for (const auto& l : m.locked)
+    std::cout << fmt::format("{:<12} {:<8} at {:.12g}\n", l.name, "locked", l.value.midpoint());
+  std::cout << "\nlink masses (kg, after merging fixed and locked links):\n";
+  for (const auto& [name, mass] : m.link_masses) std::cout << fmt::format("  {:<16} {:.12g}\n", name, mass.midpoint());
+  std::cout << fmt::format("  {:<16} {:.12g}\n", "total", m.total_mass.midpoint());
+  std::cout << fmt::format("gravity: [{:g}, {:g}, {:g}] m/s^2\n", m.rigid.gravity[0].midpoint(),
+                           m.rigid.gravity[1].midpoint(), m.rigid.gravity[2].midpoint());
+  std::cout << "preload: ";
+  if (m.weight_cancelled.empty()) std::cout << "none";
+  for (std::size_t k = 0; k < m.weight_cancelled.size(); ++k)
+    std::cout << fmt::format("{}cancels the weight term {:.10g} N along {}", k ? "; " : "",
+                             m.cancelled_weight[k].midpoint(), m.coordinates[m.weight_cancelled[k]].name);
+  std::cout << "\n";
+  if (!m.parameters.empty()) {
+    std::cout << "parameters:\n";
+    for (const auto& [name, v] : m.parameters)
+      std::cout << fmt::format("  {:<14} {}\n", name, v.width() <= 1e-12 * v.magnitude() ? fmt::format("{:.12g}", v.midpoint()) : to_string(v));
+  }
+  if (m.suspension.n > 0)
+    std::cout << fmt::format("suspension: {0}x{0} K_s and B_s from {1} (eigenvalues use the symmetric part)\n",
+                             m.suspension.n, m.suspension.file.string());
+  return exit_code::kSuccess;
+}
+
+}  // namespace
+
+void register_info(CLI::App& app, CommandRunner& runner) {
+  auto* cmd = app.add_subcommand("info", "show the coordinates, domain, masses and suspension of a model");
+  static std::string model;
+  cmd->add_option("model", model, "model file (YAML)")->required();
+  cmd->callback([&runner] { runner = [] { return guarded([] { return info(model); }); }; });
+}
+
+}  // namespace fbv::cli

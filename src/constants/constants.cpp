@@ -1,0 +1,85 @@
+#include "fbv/constants/constants.hpp"
+
+#include <stdexcept>
+
+namespace fbv {
+
+const CertifiedConstant& ConstantsReport::get(const std::string& name) const {
+  for (const auto& c : constants)
+    if (c.name == name) return c;
+  throw std::out_of_range("no constant named " + name);
+}
+
+namespace detail {
+
+bnb::Box full_domain(const RobotModel& robot) { return robot.domain(); }
+
+bnb::Box passive_domain(const RobotModel& robot) {
+  const auto d = robot.domain();
+  return bnb::Box(d.begin(), d.begin() + robot.n_passive);
+}
+
+std::vector<std::string> coordinate_names(const RobotModel& robot, bool passive_only) {
+  std::vector<std::string> names;
+  const int n = passive_only ? robot.n_passive : robot.nq();
+  for (int i = 0; i < n; ++i) names.push_back(robot.coordinates[i].name);
+  return names;
+}
+
+bnb::Options engine_options(const ConstantsOptions& o, const std::string& label) {
+  bnb::Options e;
+  e.relative_gap = o.relative_gap;
+  // Constants whose value is 0 (e.g. a damping that vanishes at the domain's edge) have no
+  // meaningful relative gap: stop when the enclosure is this narrow in absolute terms.
+  e.absolute_gap = 1e-12;
+  e.time_limit_seconds = o.time_limit_seconds;
+  e.max_boxes = o.max_boxes;
+  e.threads = o.threads;
+  e.progress = o.progress;
+  e.label = label;
+  return e;
+}
+
+CertifiedConstant from_result(const std::string& name, Sense sense, const bnb::Result& r,
+                              const std::vector<std::string>& coordinates) {
+  CertifiedConstant c;
+  c.name = name;
+  c.sense = sense;
+  c.lower = r.lower;
+  c.upper = r.upper;
+  for (std::size_t i = 0; i < coordinates.size() && i < r.witness.size(); ++i)
+    c.witness.emplace_back(coordinates[i], r.witness[i]);
+  c.status = r.status;
+  c.boxes = r.boxes;
+  c.seconds = r.seconds;
+  c.cover_coordinates = coordinates;
+  c.cover = r.cover;
+  return c;
+}
+
+}  // namespace detail
+
+ConstantsReport compute_constants(const RobotModel& robot, const ConstantsOptions& options) {
+  ConstantsReport report;
+  report.model = robot.name;
+  for (const auto& c : robot.coordinates) report.domain.emplace_back(c.name, c.range);
+  auto& out = report.constants;
+  out.push_back(lambda_max_H(robot, options));
+  out.push_back(lambda_min_H(robot, options));
+  out.push_back(max_norm_g(robot, options));
+  out.push_back(k_g(robot, options));
+  out.push_back(k_C(robot, options));
+  if (robot.n_passive > 0) {
+    out.push_back(k_K(robot, options));
+    out.push_back(k_B(robot, options));
+    out.push_back(k_x(robot, options));
+    const double radius = out.back().upper;
+    out.push_back(min_lambda_min_K_s(robot, radius, options));
+    out.push_back(min_lambda_min_B_s(robot, radius, options));
+    out.push_back(max_lambda_max_K_s(robot, options));
+    out.push_back(max_lambda_max_B_s(robot, options));
+  }
+  return report;
+}
+
+}  // namespace fbv

@@ -1,0 +1,195 @@
+// k_x >= ||x_p*|| for every equilibrium x_p* reachable with the arm anywhere in its domain (29):
+// x_p* solves r(x) = g_p,eff(x_p, x_a) + K_s(x_p) x_p = 0 (32).
+//
+// Proof by exclusion: branch and bound over D = P x A maximises ||x_p|| on {r = 0}. A box on
+// which some component of r certainly differs from 0 (natural and centred forms) holds no
+// equilibrium and is discarded; the bound is the largest sup ||x_p|| over the boxes that remain.
+// The witness is a proven equilibrium: Newton's method at the probe's x_a, then a Krawczyk test
+// (K(X) inside X proves a unique zero in X), so the lower bound is an attained norm.
+// Equilibria with x_p outside the passive domain P are outside the scope of D; boxes that
+// remain on the boundary of P are reported.
+#include <Eigen/LU>
+
+#include "fbv/bnb/cover.hpp"
+#include "fbv/constants/constants.hpp"
+#include "fbv/core/dual.hpp"
+#include "fbv/dynamics/robot_quantities.hpp"
+
+namespace fbv {
+namespace {
+
+class EquilibriumNormObjective : public bnb::Objective {
+ public:
+  explicit EquilibriumNormObjective(const RobotModel& robot)
+      : robot_(robot), point_model_(robot.rigid.cast<double>()), np_(robot.n_passive), n_(robot.nq()) {
+    const auto d = robot.domain();
+    passive_.assign(d.begin(), d.begin() + np_);
+  }
+
+  int dimension() const override { return n_; }
+
+  bnb::Evaluation evaluate(const bnb::Box& box) const override {
+    bnb::Evaluation e;
+    using D = Dual<Interval, Eigen::Dynamic>;
+    VectorX<D> xd(n_);
+    for (int i = 0; i < n_; ++i) xd[i] = D::variable(box[i], i, n_);
+    const VectorX<D> r = residual<D>(robot_.rigid, xd);
+    const auto c = bnb::midpoint(box);
+    VectorX<Interval> xc(n_);
+    for (int i = 0; i < n_; ++i) xc[i] = Interval(c[i]);
+    const VectorX<Interval> rc = residual<Interval>(robot_.rigid, xc);
+    std::vector<double> sensitivity(n_, 0.0);
+    for (int i = 0; i < np_; ++i) {
+      Interval centred = rc[i];
+      for (int k = 0; k < n_ && !r[i].is_constant(); ++k) {
+        centred += r[i].gradient()[k] * (box[k] - Interval(c[k]));
+        sensitivity[k] = std::fmax(sensitivity[k], r[i].gradient()[k].magnitude());
+      }
+      const auto both = intersection(r[i].value(), centred);
+      if (!both || !both->contains_zero()) {
+        e.infeasible = true;
+        e.value = Interval::entire();
+        return e;
+      }
+    }
+    e.value = passive_norm(box);
+    for (int k = 0; k < n_; ++k) e.gradient.push_back(Interval(-sensitivity[k], sensitivity[k]));
+    return e;
+  }
+
+  double estimate(std::span<const double> x) const override {
+    const auto xp = solve_passive(x);
+    return xp ? xp->head(np_).norm() : std::numeric_limits<double>::quiet_NaN();
+  }
+
+  bnb::Witness witness(std::span<const double> probe) const override {
+    bnb::Witness w{std::vector<double>(probe.begin(), probe.end()), Interval::entire(), false};
+    const auto x = solve_passive(probe);
+    if (!x) return w;
+    for (double delta : {1e-12, 1e-10, 1e-8, 1e-6}) {
+      if (auto box = krawczyk_box(*x, delta)) {
+        w.point.assign(x->data(), x->data() + n_);
+        w.value = passive_norm(*box);
+        w.valid = true;
+        return w;
+      }
+    }
+    return w;
+  }
+
+ private:
+  // r = g_p,eff(x) + K_s(x_p) x_p: the passive rows of the equilibrium condition (32).
+  template <class S, class M>
+  VectorX<S> residual(const ModelTpl<M>& rigid, const VectorX<S>& x) const {
+    const VectorX<S> g = effective_gravity<S>(robot_, rigid, x);
+    const VectorX<S> xp = x.head(np_);
+    const MatrixX<S> k = suspension_stiffness<S>(robot_, xp);
+    return g.head(np_) + k * xp;
+  }
+
+  Interval passive_norm(const bnb::Box& box) const {
+    Interval lo(0.0), hi(0.0);
+    for (int i = 0; i < np_; ++i) {
+      lo += sqr(Interval(box[i].mignitude()));
+      hi += sqr(Interval(box[i].magnitude()));
+    }
+    return Interval::raw(sqrt(lo).lower(), sqrt(hi).upper());
+  }
+
+  // Newton's method in x_p with x_a fixed, from the probe's x_p (so that every branch of
+  // equilibria can be found), then from x_p = 0 (the unloaded rest position).
+  std::optional<Eigen::VectorXd> solve_passive(std::span<const double> probe) const {
+    if (auto x = newton(probe, true)) return x;
+    return newton(probe, false);
+  }
+
+  std::optional<Eigen::VectorXd> newton(std::span<const double> probe, bool from_probe) const {
+    using D = Dual<double, Eigen::Dynamic>;
+    Eigen::VectorXd x(n_);
+    for (int i = 0; i < n_; ++i) x[i] = i < np_ && !from_probe ? 0.0 : probe[i];
+    for (int it = 0; it < 30; ++it) {
+      VectorX<D> xd(n_);
+      for (int i = 0; i < n_; ++i) xd[i] = i < np_ ? D::variable(x[i], i, np_) : D(x[i]);
+      const VectorX<D> r = residual<D>(point_model_, xd);
+      Eigen::VectorXd rv(np_);
+      Eigen::MatrixXd j(np_, np_);
+      for (int i = 0; i < np_; ++i) {
+        rv[i] = r[i].value();
+        for (int k = 0; k < np_; ++k) j(i, k) = r[i].is_constant() ? 0.0 : r[i].gradient()[k];
+      }
+      const Eigen::VectorXd step = j.fullPivLu().solve(rv);
+      if (!step.allFinite()) return std::nullopt;
+      x.head(np_) -= step;
+      if (step.norm() <= 1e-15 * (1.0 + x.head(np_).norm())) break;
+    }
+    for (int i = 0; i < np_; ++i)
+      if (!passive_[i].contains(x[i])) return std::nullopt;
+    return x;
+  }
+
+  // Krawczyk: with X = x~ +- delta (passive part; x_a exact), K(X) = x~ - Y r(x~) +
+  // (I - Y J(X)) (X - x~) inside the interior of X proves a unique zero of r(., x_a) in X.
+  std::optional<bnb::Box> krawczyk_box(const Eigen::VectorXd& x, double delta) const {
+    RoundingScope rounding;
+    bnb::Box box(n_);
+    for (int i = 0; i < n_; ++i) {
+      const double r = i < np_ ? delta * (1.0 + std::fabs(x[i])) : 0.0;
+      box[i] = Interval(x[i] - r, x[i] + r);
+      if (i < np_ && !passive_[i].contains(box[i])) return std::nullopt;
+    }
+    using D = Dual<Interval, Eigen::Dynamic>;
+    VectorX<D> xd(n_);
+    for (int i = 0; i < n_; ++i) xd[i] = i < np_ ? D::variable(box[i], i, np_) : D(box[i]);
+    const VectorX<D> rx = residual<D>(robot_.rigid, xd);
+    VectorX<Interval> xc(n_);
+    for (int i = 0; i < n_; ++i) xc[i] = Interval(x[i]);
+    const VectorX<Interval> rc = residual<Interval>(robot_.rigid, xc);
+    Eigen::MatrixXd jm(np_, np_);
+    for (int i = 0; i < np_; ++i)
+      for (int k = 0; k < np_; ++k) jm(i, k) = rx[i].is_constant() ? 0.0 : rx[i].gradient()[k].midpoint();
+    const Eigen::MatrixXd y = jm.inverse();
+    if (!y.allFinite()) return std::nullopt;
+    for (int i = 0; i < np_; ++i) {
+      Interval k = Interval(x[i]);
+      for (int j = 0; j < np_; ++j) {
+        k -= Interval(y(i, j)) * rc[j];
+        Interval m = Interval(i == j ? 1.0 : 0.0);
+        for (int l = 0; l < np_; ++l) m -= Interval(y(i, l)) * (rx[l].is_constant() ? Interval(0.0) : rx[l].gradient()[j]);
+        k += m * (box[j] - Interval(x[j]));
+      }
+      if (!(box[i].lower() < k.lower() && k.upper() < box[i].upper())) return std::nullopt;
+    }
+    return box;
+  }
+
+  const RobotModel& robot_;
+  ModelTpl<double> point_model_;
+  int np_, n_;
+  bnb::Box passive_;
+};
+
+}  // namespace
+
+CertifiedConstant k_x(const RobotModel& robot, const ConstantsOptions& options) {
+  EquilibriumNormObjective objective(robot);
+  const bnb::Result r = bnb::maximize(objective, detail::full_domain(robot), detail::engine_options(options, "k_x"));
+  CertifiedConstant c = detail::from_result("k_x", Sense::kSupremum, r, detail::coordinate_names(robot, false));
+  c.note = "max ||x_p|| over equilibria in D (exclusion of boxes where g_p,eff + K_s x_p != 0); "
+           "lower: a Krawczyk-proven equilibrium";
+  // Remaining boxes that touch the boundary of P could hold equilibria that leave P.
+  const bnb::Box p = detail::passive_domain(robot);
+  bool touches = false;
+  bnb::for_each_leaf(r.cover, [&](const bnb::Box& leaf, double bound) {
+    if (bound == -std::numeric_limits<double>::infinity()) return;
+    for (int i = 0; i < robot.n_passive; ++i)
+      touches = touches || leaf[i].lower() <= p[i].lower() || leaf[i].upper() >= p[i].upper();
+  });
+  if (touches) {
+    c.valid = false;
+    c.note += "; NOT PROVEN: equilibria may reach the boundary of the passive domain (and beyond "
+              "it, where D says nothing): widen the passive ranges";
+  }
+  return c;
+}
+
+}  // namespace fbv

@@ -1,0 +1,24 @@
+#include "fbv/io/constants_json.hpp"
+
+namespace fbv {
+
+nlohmann::json constants_to_json(const ConstantsReport& report) {
+  nlohmann::json j;
+  j["model"] = report.model;
+  for (const auto& [name, range] : report.domain) j["domain"][name] = {range.lower(), range.upper()};
+  for (const auto& c : report.constants) {
+    nlohmann::json& e = j["constants"][c.name];
+    e["lower"] = c.lower;
+    e["upper"] = c.upper;
+    e["sense"] = c.sense == Sense::kSupremum ? "supremum" : "infimum";
+    e["witness"] = nlohmann::json::object();
+    for (const auto& [coordinate, v] : c.witness) e["witness"][coordinate] = v;
+    e["status"] = c.valid ? bnb::to_string(c.status) : "not_proven";
+    e["boxes"] = c.boxes;
+    e["seconds"] = c.seconds;
+    if (!c.note.empty()) e["note"] = c.note;
+  }
+  return j;
+}
+
+}  // namespace fbv
