@@ -206,6 +206,7 @@ inline Interval operator/(const Interval& x, const Interval& y) {
 }
 inline Interval sqr(const Interval& x) { return Interval::from_base(boost::numeric::square(x.base())); }
 inline Interval pow(const Interval& x, int n) {
+  if (n == 0) return Interval(1.0);  // x^0 = 1, also on [0, 0] (Boost returns the whole line)
   return Interval::from_base(boost::numeric::pow(x.base(), n));
 }
 inline Interval abs(const Interval& x) { return Interval::from_base(boost::numeric::abs(x.base())); }
