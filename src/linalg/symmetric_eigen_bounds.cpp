@@ -3,52 +3,71 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace fbv {
 namespace {
 
-// vᵀ S v / vᵀ v for every symmetric S in [a], reading only the lower triangle.
-Interval rayleigh_quotient(const IntervalMatrixX& a, const Eigen::VectorXd& v) {
-  Interval num(0.0), den(0.0);
-  for (Eigen::Index i = 0; i < a.rows(); ++i) {
-    const Interval vi(v[i]);
-    num += a(i, i) * sqr(vi);
-    den += sqr(vi);
-    for (Eigen::Index j = 0; j < i; ++j) num += Interval(2.0) * a(i, j) * vi * Interval(v[j]);
-  }
-  return num / den;
-}
+// The proofs run in the (approximate) eigenbasis X of the midpoint matrix: for nonsingular X,
+// mu*I - S is positive definite iff X^T (mu*I - S) X = mu*G - T is, with T = X^T S X and
+// G = X^T X. T is nearly diagonal, so the interval Cholesky loses almost nothing to the
+// dependency problem even when the spectrum spans many orders of magnitude (H of a rover).
+struct Congruence {
+  IntervalMatrixX t, g;  // enclosures of X^T [a] X and X^T X
+};
 
-// [a] - shift * I, symmetric lower triangle; `sign` = -1 gives shift * I - [a].
-IntervalMatrixX shifted(const IntervalMatrixX& a, double shift, double sign) {
-  IntervalMatrixX b(a.rows(), a.cols());
-  for (Eigen::Index i = 0; i < a.rows(); ++i)
-    for (Eigen::Index j = 0; j <= i; ++j) {
-      Interval e = a(i, j) * Interval(sign);
-      if (i == j) e -= Interval(shift * sign);
-      b(i, j) = e;
-      b(j, i) = e;
+Congruence congruence(const IntervalMatrixX& a, const Eigen::MatrixXd& x) {
+  const Eigen::Index n = a.rows();
+  IntervalMatrixX ax(n, n);
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = 0; j < n; ++j) {
+      Interval s(0.0);
+      for (Eigen::Index k = 0; k < n; ++k) s += (i >= k ? a(i, k) : a(k, i)) * Interval(x(k, j));
+      ax(i, j) = s;
     }
-  return b;
+  Congruence c{IntervalMatrixX(n, n), IntervalMatrixX(n, n)};
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = 0; j <= i; ++j) {
+      Interval t(0.0), g(0.0);
+      for (Eigen::Index k = 0; k < n; ++k) {
+        t += Interval(x(k, i)) * ax(k, j);
+        g += Interval(x(k, i)) * Interval(x(k, j));
+      }
+      c.t(i, j) = c.t(j, i) = t;
+      c.g(i, j) = c.g(j, i) = g;
+    }
+  return c;
 }
 
-// Largest `mu` we can prove: lambda_max(S) <= mu for all S in [a], starting from a candidate.
-double prove_upper(const IntervalMatrixX& a, double candidate, double lower, double fallback, int steps) {
-  double proven = fallback;
-  const double scale = std::max({std::fabs(candidate), std::fabs(fallback), 1e-300});
-  for (double margin = 1e-14; margin < 1e-6; margin *= 100) {
-    const double mu = candidate + margin * scale;
-    if (mu >= proven) break;
-    if (certainly_positive_definite(shifted(a, mu, -1.0))) {
+// sign = +1: is mu*G - T positive definite (so lambda_max <= mu); sign = -1: is T - mu*G
+// (so lambda_min >= mu).
+bool proves(const Congruence& c, double mu, double sign) {
+  const Eigen::Index n = c.t.rows();
+  IntervalMatrixX b(n, n);
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = 0; j <= i; ++j) b(i, j) = b(j, i) = (Interval(mu) * c.g(i, j) - c.t(i, j)) * Interval(sign);
+  return certainly_positive_definite(b);
+}
+
+// The least proven bound between `inner` (a value the eigenvalue attains) and `outer` (already
+// proven, e.g. Gershgorin): the first candidate that passes, then bisection towards `inner`.
+// sign = +1 bounds lambda_max from above, sign = -1 lambda_min from below.
+double prove_bound(const Congruence& c, double candidate, double inner, double outer, double sign, int steps) {
+  double proven = outer;
+  const double scale = std::max({std::fabs(candidate), std::fabs(outer), 1e-300});
+  for (double margin = 1e-15; margin < 1e-5; margin *= 100) {
+    const double mu = candidate + sign * margin * scale;
+    if (sign * (mu - proven) >= 0) break;
+    if (proves(c, mu, sign)) {
       proven = mu;
       break;
     }
   }
-  double lo = lower;
-  for (int s = 0; s < steps && lo < proven; ++s) {
+  double lo = inner;
+  for (int s = 0; s < steps; ++s) {
     const double mid = lo + 0.5 * (proven - lo);
-    if (mid <= lo || mid >= proven) break;
-    if (certainly_positive_definite(shifted(a, mid, -1.0)))
+    if (mid == lo || mid == proven) break;
+    if (proves(c, mid, sign))
       proven = mid;
     else
       lo = mid;
@@ -83,41 +102,87 @@ IntervalMatrixX symmetric_part(const IntervalMatrixX& m) {
   return s;
 }
 
-EigenvalueBounds symmetric_eigenvalue_bounds(const IntervalMatrixX& a, int tightening_steps) {
-  require_upward_rounding();
+namespace {
+
+struct Gershgorin {
+  double upper = -INFINITY, lower = INFINITY;
+};
+
+// Gershgorin discs of [a] (lower triangle), proven in upward arithmetic; also its midpoint.
+Gershgorin gershgorin(const IntervalMatrixX& a, Eigen::MatrixXd* centre = nullptr) {
+  Gershgorin g;
   const Eigen::Index n = a.rows();
-  Eigen::MatrixXd centre(n, n);
-  Interval radius_row_sum_max(0.0);
-  // Gershgorin discs, proven in upward arithmetic.
-  double gershgorin_upper = -INFINITY, gershgorin_lower = INFINITY;
   for (Eigen::Index i = 0; i < n; ++i) {
-    Interval off(0.0), radius_sum(0.0);
+    Interval off(0.0);
     for (Eigen::Index j = 0; j < n; ++j) {
       const Interval& e = i >= j ? a(i, j) : a(j, i);
-      centre(i, j) = e.midpoint();
-      radius_sum += Interval(e.radius());
+      if (centre) (*centre)(i, j) = e.midpoint();
       if (j != i) off += Interval(e.magnitude());
     }
-    radius_row_sum_max = max(radius_row_sum_max, radius_sum);
-    gershgorin_upper = std::max(gershgorin_upper, (Interval(a(i, i).upper()) + off).upper());
-    gershgorin_lower = std::min(gershgorin_lower, (Interval(a(i, i).lower()) - off).lower());
+    g.upper = std::max(g.upper, (Interval(a(i, i).upper()) + off).upper());
+    g.lower = std::min(g.lower, (Interval(a(i, i).lower()) - off).lower());
   }
+  return g;
+}
+
+EigenvalueBounds bounds_from_congruence(const Congruence& c, const Gershgorin& outer, int steps) {
+  const Eigen::Index n = c.t.rows();
   EigenvalueBounds b{};
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(centre);
-  if (es.info() != Eigen::Success || !centre.allFinite()) {
-    b.max_upper = gershgorin_upper, b.min_lower = gershgorin_lower;
-    b.max_lower = -INFINITY, b.min_upper = INFINITY;
-    return b;
+  // Rayleigh quotients of the columns of X (the diagonal of T over that of G) hold for every
+  // member: lambda_max >= max_i, lambda_min <= min_i.
+  b.max_lower = -INFINITY, b.min_upper = INFINITY;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const Interval q = c.t(i, i) / c.g(i, i);
+    b.max_lower = std::max(b.max_lower, q.lower());
+    b.min_upper = std::min(b.min_upper, q.upper());
   }
-  b.max_lower = rayleigh_quotient(a, es.eigenvectors().col(n - 1)).lower();
-  b.min_upper = rayleigh_quotient(a, es.eigenvectors().col(0)).upper();
-  // Weyl: |lambda(S) - lambda(centre)| <= ||S - centre||_2 <= max row sum of the radii.
-  const double spread = radius_row_sum_max.upper();
-  b.max_upper = prove_upper(a, es.eigenvalues()[n - 1] + spread, b.max_lower, gershgorin_upper, tightening_steps);
-  // lambda_min([a]) = -lambda_max(-[a]).
-  const IntervalMatrixX negated = shifted(a, 0.0, -1.0);
-  b.min_lower = -prove_upper(negated, -es.eigenvalues()[0] + spread, -b.min_upper, -gershgorin_lower, tightening_steps);
+  // Candidates: Gershgorin discs of the nearly diagonal T.
+  const Gershgorin t = gershgorin(c.t);
+  b.max_upper = prove_bound(c, std::max(t.upper, b.max_lower), b.max_lower, outer.upper, 1.0, steps);
+  b.min_lower = prove_bound(c, std::min(t.lower, b.min_upper), b.min_upper, outer.lower, -1.0, steps);
   return b;
+}
+
+std::optional<Eigen::MatrixXd> eigenvectors_of(const Eigen::MatrixXd& centre) {
+  if (!centre.allFinite()) return std::nullopt;
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(centre);
+  if (es.info() != Eigen::Success) return std::nullopt;
+  return es.eigenvectors();
+}
+
+EigenvalueBounds only(const Gershgorin& g) { return {-INFINITY, g.upper, g.lower, INFINITY}; }
+
+}  // namespace
+
+EigenvalueBounds symmetric_eigenvalue_bounds(const IntervalMatrixX& a, int tightening_steps) {
+  require_upward_rounding();
+  Eigen::MatrixXd centre(a.rows(), a.cols());
+  const Gershgorin outer = gershgorin(a, &centre);
+  const auto x = eigenvectors_of(centre);
+  if (!x) return only(outer);
+  return bounds_from_congruence(congruence(a, *x), outer, tightening_steps);
+}
+
+EigenvalueBounds symmetric_eigenvalue_bounds(const CentredMatrix& m, int tightening_steps) {
+  require_upward_rounding();
+  const Eigen::Index n = m.natural.rows();
+  Eigen::MatrixXd centre(n, n);
+  const Gershgorin outer = gershgorin(m.natural);
+  gershgorin(m.centre, &centre);
+  const auto x = eigenvectors_of(centre);
+  if (!x) return only(outer);
+  Congruence c = congruence(m.centre, *x);
+  for (std::size_t k = 0; k < m.slopes.size(); ++k) {
+    if (m.offsets[k].is_point() && m.offsets[k].lower() == 0.0) continue;
+    const Congruence dk = congruence(m.slopes[k], *x);
+    for (Eigen::Index i = 0; i < n; ++i)
+      for (Eigen::Index j = 0; j < n; ++j) c.t(i, j) += dk.t(i, j) * m.offsets[k];
+  }
+  const Congruence natural = congruence(m.natural, *x);
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = 0; j < n; ++j)
+      if (const auto both = intersection(c.t(i, j), natural.t(i, j))) c.t(i, j) = *both;
+  return bounds_from_congruence(c, outer, tightening_steps);
 }
 
 }  // namespace fbv

@@ -55,21 +55,25 @@ class MatrixEigenObjective : public bnb::Objective {
     const MatrixX<Interval> mc = f_(xc);
 
     const Eigen::Index m = md.rows();
-    IntervalMatrixX enclosure(m, m);
+    CentredMatrix cm{symmetric_part(mc), std::vector<IntervalMatrixX>(n_, IntervalMatrixX(m, m)), {},
+                     IntervalMatrixX(m, m)};
+    IntervalMatrixX natural(m, m);
     std::vector<double> sensitivity(n_, 0.0);
     for (Eigen::Index i = 0; i < m; ++i)
       for (Eigen::Index j = 0; j < m; ++j) {
         const D& entry = md(i, j);
-        Interval centred = mc(i, j);
-        for (int k = 0; k < n_ && !entry.is_constant(); ++k) {
-          const Interval& d = entry.gradient()[k];
-          centred += d * (box[k] - Interval(c[k]));
-          sensitivity[k] = std::fmax(sensitivity[k], d.magnitude());
+        natural(i, j) = entry.value();
+        for (int k = 0; k < n_; ++k) {
+          cm.slopes[k](i, j) = entry.is_constant() ? Interval(0.0) : entry.gradient()[k];
+          sensitivity[k] = std::fmax(sensitivity[k], cm.slopes[k](i, j).magnitude());
         }
-        const auto both = intersection(entry.value(), centred);
-        enclosure(i, j) = both ? *both : entry.value();
       }
-    const EigenvalueBounds b = symmetric_eigenvalue_bounds(symmetric_part(enclosure));
+    cm.natural = symmetric_part(natural);
+    for (int k = 0; k < n_; ++k) {
+      cm.slopes[k] = symmetric_part(cm.slopes[k]);
+      cm.offsets.push_back(box[k] - Interval(c[k]));
+    }
+    const EigenvalueBounds b = symmetric_eigenvalue_bounds(cm);
     e.value = value_of(b);
     // A proxy for the smear rule (any choice of side is sound).
     for (int k = 0; k < n_; ++k) e.gradient.push_back(Interval(-sensitivity[k], sensitivity[k]));

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <stdexcept>
 #include <type_traits>
 
 #include "fbv/core/eigen.hpp"
@@ -13,11 +14,14 @@
 
 namespace fbv {
 
+// Run-time-sized gradients live on the stack (no allocation per operation) up to this size.
+inline constexpr int kMaxDualVariables = 16;
+
 template <class T, int N = Eigen::Dynamic>
 class Dual {
  public:
   using Scalar = T;
-  using Gradient = Eigen::Matrix<T, N, 1>;
+  using Gradient = Eigen::Matrix<T, N, 1, 0, N == Eigen::Dynamic ? kMaxDualVariables : N, 1>;
 
   Dual() : Dual(T(0.0)) {}
   Dual(double v) : v_(T(v)) {  // NOLINT(google-explicit-constructor): constants
@@ -31,6 +35,7 @@ class Dual {
 
   // The i-th of n independent variables, with value v.
   static Dual variable(const T& v, int i, int n = N) {
+    if (n > kMaxDualVariables) throw std::invalid_argument("fbv::Dual: more than kMaxDualVariables variables");
     Gradient d = Gradient::Zero(n);
     d[i] = T(1.0);
     return Dual(v, std::move(d));

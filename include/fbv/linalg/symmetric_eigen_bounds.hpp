@@ -1,15 +1,18 @@
 // Rigorous bounds on the extreme eigenvalues of EVERY symmetric matrix in an interval matrix
 // (only the lower triangle is read: a symmetric interval matrix). Upper bounds on lambda_max are
 // proven by an interval Cholesky of mu*I - [A] (success proves mu*I - S positive definite for
-// every symmetric S in [A]); candidates come from the midpoint's floating-point eigenvalues plus
-// the spectral radius of the radius matrix (Weyl), then tightened by bisection. Gershgorin's
-// bound, proven directly in upward arithmetic, is the fallback. Lower bounds on lambda_max (and
+// every symmetric S in [A]), carried out after a congruence with the midpoint's approximate
+// eigenvectors X (X^T (mu*I - S) X is nearly diagonal, so the interval Cholesky stays sharp);
+// candidates come from Gershgorin discs of X^T [A] X, then are tightened by bisection.
+// Gershgorin's bound on [A] itself, proven in upward arithmetic, is the fallback. Lower bounds on lambda_max (and
 // upper bounds on lambda_min) come from interval Rayleigh quotients with the midpoint's
 // eigenvectors: they hold for every member, so they are attained-value witnesses at points.
 #pragma once
 
 #include "fbv/core/eigen.hpp"
 #include "fbv/core/interval.hpp"
+
+#include <vector>
 
 namespace fbv {
 
@@ -25,6 +28,20 @@ struct EigenvalueBounds {
 
 // `tightening_steps` bisection steps refine each proven bound towards the estimate.
 EigenvalueBounds symmetric_eigenvalue_bounds(const IntervalMatrixX& a, int tightening_steps = 4);
+
+// A matrix function on a box in centred form: M(x) in centre + sum_k slopes[k] * offsets[k]
+// (slopes enclosing dM/dx_k over the box, offsets = box_k - c_k) and in `natural`, for every x
+// in the box; all symmetric (lower triangles read). The congruence with the eigenvectors of
+// the centre is applied to each term before the intervals are summed, so cancellations that
+// the eigen-directions see (e.g. H22 - 2 H23 + H33 of a nearly singular H) are not lost: the
+// width in those directions shrinks quadratically with the box.
+struct CentredMatrix {
+  IntervalMatrixX centre;
+  std::vector<IntervalMatrixX> slopes;
+  std::vector<Interval> offsets;
+  IntervalMatrixX natural;
+};
+EigenvalueBounds symmetric_eigenvalue_bounds(const CentredMatrix& m, int tightening_steps = 4);
 
 // (M + M^T) / 2, enclosed.
 IntervalMatrixX symmetric_part(const IntervalMatrixX& m);
