@@ -20,5 +20,6 @@ void register_selftest(CLI::App& app, CommandRunner& runner);
 void register_info(CLI::App& app, CommandRunner& runner);
 void register_eval(CLI::App& app, CommandRunner& runner);
 void register_constants(CLI::App& app, CommandRunner& runner);
+void register_certify(CLI::App& app, CommandRunner& runner);
 
 }  // namespace fbv::cli

@@ -73,9 +73,9 @@ ConstantsReport compute_constants(const RobotModel& robot, const ConstantsOption
     out.push_back(k_K(robot, options));
     out.push_back(k_B(robot, options));
     out.push_back(k_x(robot, options));
-    const double radius = out.back().upper;
-    out.push_back(min_lambda_min_K_s(robot, radius, options));
-    out.push_back(min_lambda_min_B_s(robot, radius, options));
+    const Interval k_x_enclosure(out.back().lower, out.back().upper);
+    out.push_back(min_lambda_min_K_s(robot, k_x_enclosure, options));
+    out.push_back(min_lambda_min_B_s(robot, k_x_enclosure, options));
     out.push_back(max_lambda_max_K_s(robot, options));
     out.push_back(max_lambda_max_B_s(robot, options));
   }

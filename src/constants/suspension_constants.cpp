@@ -68,6 +68,7 @@ BoxConstraint outside_ball(double radius) {
   };
 }
 
+
 }  // namespace
 
 CertifiedConstant k_K(const RobotModel& robot, const ConstantsOptions& options) {
@@ -82,17 +83,31 @@ CertifiedConstant max_lambda_max_K_s(const RobotModel& robot, const ConstantsOpt
 CertifiedConstant max_lambda_max_B_s(const RobotModel& robot, const ConstantsOptions& options) {
   return suspension_eigenvalue(robot, Matrix::kDamping, EigenQuantity::kLargest, "max_lambda_max_B_s", options);
 }
-CertifiedConstant min_lambda_min_K_s(const RobotModel& robot, double radius, const ConstantsOptions& options) {
-  CertifiedConstant c = suspension_eigenvalue(robot, Matrix::kStiffness, EigenQuantity::kSmallest,
-                                              "min_lambda_min_K_s", options, outside_ball(radius));
-  c.note = "over ||x_p|| <= k_x = " + std::to_string(radius) + " within the passive domain";
-  return c;
+
+namespace {
+
+// The proof uses the ball of the proven k_x (the largest the exact k_x can be); the witness is
+// searched in the ball of k_x's attained lower bound (the smallest it can be), so that the
+// witness value bounds the exact infimum from above whatever k_x exactly is.
+CertifiedConstant min_over_equilibrium_ball(const RobotModel& robot, Matrix which, const std::string& name,
+                                            const Interval& k_x, const ConstantsOptions& options) {
+  CertifiedConstant proof = suspension_eigenvalue(robot, which, EigenQuantity::kSmallest, name, options, outside_ball(k_x.upper()));
+  const CertifiedConstant attained = suspension_eigenvalue(robot, which, EigenQuantity::kSmallest, name, options,
+                                                           outside_ball(k_x.lower() * (1 - 1e-9)));
+  proof.upper = std::fmin(proof.upper, attained.upper);
+  proof.witness = attained.witness;
+  proof.note = "proven over ||x_p|| <= " + std::to_string(k_x.upper()) + " (k_x upper); witness within ||x_p|| <= " +
+               std::to_string(k_x.lower()) + " (k_x lower)";
+  return proof;
 }
-CertifiedConstant min_lambda_min_B_s(const RobotModel& robot, double radius, const ConstantsOptions& options) {
-  CertifiedConstant c = suspension_eigenvalue(robot, Matrix::kDamping, EigenQuantity::kSmallest,
-                                              "min_lambda_min_B_s", options, outside_ball(radius));
-  c.note = "over ||x_p|| <= k_x = " + std::to_string(radius) + " within the passive domain";
-  return c;
+
+}  // namespace
+
+CertifiedConstant min_lambda_min_K_s(const RobotModel& robot, const Interval& k_x, const ConstantsOptions& options) {
+  return min_over_equilibrium_ball(robot, Matrix::kStiffness, "min_lambda_min_K_s", k_x, options);
+}
+CertifiedConstant min_lambda_min_B_s(const RobotModel& robot, const Interval& k_x, const ConstantsOptions& options) {
+  return min_over_equilibrium_ball(robot, Matrix::kDamping, "min_lambda_min_B_s", k_x, options);
 }
 
 }  // namespace fbv

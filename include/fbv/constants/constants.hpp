@@ -69,9 +69,9 @@ CertifiedConstant k_B(const RobotModel& robot, const ConstantsOptions& options);
 CertifiedConstant k_x(const RobotModel& robot, const ConstantsOptions& options);
 CertifiedConstant max_lambda_max_K_s(const RobotModel& robot, const ConstantsOptions& options);
 CertifiedConstant max_lambda_max_B_s(const RobotModel& robot, const ConstantsOptions& options);
-// Over ||x_p|| <= radius (with radius = the certified upper bound of k_x).
-CertifiedConstant min_lambda_min_K_s(const RobotModel& robot, double radius, const ConstantsOptions& options);
-CertifiedConstant min_lambda_min_B_s(const RobotModel& robot, double radius, const ConstantsOptions& options);
+// Over ||x_p|| <= k_x, given k_x's enclosure.
+CertifiedConstant min_lambda_min_K_s(const RobotModel& robot, const Interval& k_x, const ConstantsOptions& options);
+CertifiedConstant min_lambda_min_B_s(const RobotModel& robot, const Interval& k_x, const ConstantsOptions& options);
 
 namespace detail {
 // Shared by the constants' implementations.

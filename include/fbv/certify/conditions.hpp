@@ -1,0 +1,59 @@
+// The paper's stability conditions (45)-(50), in the sound forms of shared/notes/METHOD.md,
+// evaluated in interval arithmetic on certified constant enclosures. Each condition is written
+// as margin = lhs - rhs > 0 and its interval decides it:
+//   holds      margin.lower > 0            (for every value the constants can take)
+//   violated   margin.upper <= 0           (even with the attained witness values)
+//   undecided  otherwise                   (the enclosures straddle: tighten them)
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fbv/certify/gains.hpp"
+#include "fbv/constants/constants.hpp"
+
+namespace fbv {
+
+enum class Truth { kHolds, kViolated, kUndecided };
+const char* to_string(Truth t);
+
+struct ConditionResult {
+  std::string id;           // "45", "46", "46-printed", "47", "48", "49", "50"
+  std::string statement;    // the inequality, in words
+  Interval value, threshold, margin;  // value > threshold; margin = value - threshold
+  Truth truth = Truth::kUndecided;
+  bool decides = true;      // false: reported for comparison only (the printed form of (46))
+  std::string advice;       // what to change when it does not hold
+};
+
+// Enclosures of the constants the conditions use, with the sides that are provable: the
+// supremum-type constants are [witness value, proven bound]; the infima over ||x_p|| <= k_x
+// are [proven bound, witness value], the witness counting only if it lies within the smallest
+// possible k_x (else the enclosure is unbounded above).
+struct ConditionConstants {
+  Interval lambda_max_H, k_g, k_K, k_x, K_min, B_min;
+  bool complete = true;     // false when a constant is not proven (e.g. k_x): all undecided
+  std::string missing;
+};
+ConditionConstants condition_constants(const ConstantsReport& report);
+
+struct AlphaRange {
+  bool exists = false;      // certainly non-empty
+  Interval lower, upper;    // enclosures of the two ends of (50)
+};
+// (50): (c - sqrt(c^2 - 4b))/2 < alpha < min(a, (c + sqrt(c^2 - 4b))/2), with
+// a = sqrt((K - k)/lambda), b = (k_K k_x)^2 / (4 lambda (K - k)), c = B / lambda.
+AlphaRange alpha_range(const ConditionConstants& c);
+
+std::vector<ConditionResult> evaluate_conditions(const ConditionConstants& c, const Gains& gains, const Interval& alpha);
+
+enum class Verdict { kCertified, kNotCertified, kInconclusive };
+const char* to_string(Verdict v);
+Verdict verdict_of(const std::vector<ConditionResult>& conditions);
+
+// The alpha to certify with when the gains do not fix one: the point of the proven range (50)
+// that maximises the smallest relative margin of the deciding conditions.
+std::optional<double> choose_alpha(const ConditionConstants& c, const Gains& gains);
+
+}  // namespace fbv

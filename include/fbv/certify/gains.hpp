@@ -1,0 +1,63 @@
+// PID gains to certify: from an fbverify gains file, or from a ROS control configuration
+// (ROS 1 control_toolbox `pid: {p, i, d, ...}` per controller, ROS 2 `gains: <joint>: {p, i, d}`)
+// mapped onto the model's active joints by joint name. Decimals are enclosed rigorously.
+//
+// fbverify gains file (YAML):
+//   model: ../models/rover/model.yaml   # optional; relative to this file, or absolute
+//   alpha: 0.5                          # optional; absent: fbverify searches the valid range
+//   joints: [Joint_1, Joint_2, Joint_3] # optional; the order of the rows below (default: the
+//                                       # model's active order); must be the active joints
+//   K_P: 70.369                         # a number (times the identity),
+//   K_I: [25, 25, 25]                   # a list (the diagonal),
+//   K_D: [[13, 0, 0], [0, 13, 0], [0, 0, 13]]  # or a full symmetric matrix (list of rows)
+// A ROS file is recognised by its structure (controller maps with `type:`/`joint:`, or
+// `ros__parameters:`, or a `gains:` block) and has no `model:`.
+//
+// What is bad input (InputError) and what is a finding (LintFinding) is decided by one rule:
+// input the theorem cannot even be stated for is an error (wrong sizes, non-symmetric or
+// non-finite gains, an active joint without gains, two controllers for one joint, a controller
+// that is not a joint-space position PID commanding torque on an active joint); gains the
+// theorem can be stated for but that will fail its conditions (a K_I that is only positive
+// semidefinite, K_I = 0) load, with a warning: the verdict "not certified" belongs to the
+// conditions, not to the parser.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fbv/core/eigen.hpp"
+#include "fbv/model/robot_model.hpp"
+
+namespace fbv {
+
+// Something that would make the running controller differ from the certified one, or that the
+// user should know about; never silently ignored. Listed in reports.
+struct LintFinding {
+  std::string file;
+  int line = 0;
+  std::string message;
+  enum class Severity { kNote, kWarning } severity = Severity::kWarning;
+};
+
+struct Gains {
+  std::filesystem::path file;
+  std::string format;                 // "fbverify", "ros1", "ros2"
+  std::optional<Interval> alpha;      // absent: fbverify searches the valid alpha range
+  IntervalMatrixX K_P, K_I, K_D;      // n_active x n_active, symmetric, in model active order
+  std::vector<LintFinding> lint;
+};
+
+// The `model:` path of an fbverify gains file, resolved relative to the gains file; nullopt
+// when there is none (ROS files never have one). Throws InputError if the file cannot be read
+// or parsed.
+std::optional<std::filesystem::path> model_path_of_gains(const std::filesystem::path& gains_file);
+
+// Reads and validates gains for `model`. Throws InputError (file, line, what to do): malformed
+// YAML, unknown keys or format, wrong sizes, non-symmetric matrices, NaN/non-finite numbers,
+// active joints without gains or with two controllers, controllers of active joints that are not
+// position PIDs commanding effort. Matrices that are not positive definite load with a warning.
+Gains load_gains(const std::filesystem::path& gains_file, const RobotModel& model);
+
+}  // namespace fbv

@@ -1,0 +1,201 @@
+#include "fbv/certify/conditions.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+
+#include "fbv/linalg/symmetric_eigen_bounds.hpp"
+
+namespace fbv {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+Truth decide(const Interval& margin) {
+  if (margin.lower() > 0.0) return Truth::kHolds;
+  if (margin.upper() <= 0.0) return Truth::kViolated;
+  return Truth::kUndecided;
+}
+
+Interval enclosure(const CertifiedConstant& c) { return Interval(c.lower, c.upper); }
+
+Interval smallest_eigenvalue(const IntervalMatrixX& m) {
+  const EigenvalueBounds b = symmetric_eigenvalue_bounds(symmetric_part(m), 30);
+  return Interval::raw(b.min_lower, b.min_upper);
+}
+
+ConditionResult make(std::string id, std::string statement, const Interval& value, const Interval& threshold) {
+  ConditionResult r;
+  r.id = std::move(id);
+  r.statement = std::move(statement);
+  r.value = value;
+  r.threshold = threshold;
+  r.margin = value - threshold;
+  r.truth = decide(r.margin);
+  return r;
+}
+
+// K - k restricted to where (49) and (50) are defined (K > k); [0, ...] when it may be <= 0.
+Interval positive_part(const Interval& x) { return Interval::raw(std::fmax(x.lower(), 0.0), std::fmax(x.upper(), 0.0)); }
+
+}  // namespace
+
+const char* to_string(Truth t) {
+  switch (t) {
+    case Truth::kHolds: return "holds";
+    case Truth::kViolated: return "violated";
+    case Truth::kUndecided: return "undecided";
+  }
+  return "?";
+}
+
+const char* to_string(Verdict v) {
+  switch (v) {
+    case Verdict::kCertified: return "certified";
+    case Verdict::kNotCertified: return "not_certified";
+    case Verdict::kInconclusive: return "inconclusive";
+  }
+  return "?";
+}
+
+ConditionConstants condition_constants(const ConstantsReport& report) {
+  RoundingScope rounding;
+  ConditionConstants c;
+  for (const char* name : {"lambda_max_H", "k_g", "k_K", "k_x", "min_lambda_min_K_s", "min_lambda_min_B_s"}) {
+    const CertifiedConstant& k = report.get(name);
+    if (!k.valid) {
+      c.complete = false;
+      c.missing += std::string(c.missing.empty() ? "" : ", ") + name;
+    }
+  }
+  c.lambda_max_H = enclosure(report.get("lambda_max_H"));
+  c.k_g = enclosure(report.get("k_g"));
+  c.k_K = enclosure(report.get("k_K"));
+  c.k_x = enclosure(report.get("k_x"));
+  // An infimum over ||x_p|| <= k_x: its witness bounds the exact value from above only if it
+  // lies in the smallest ball k_x can give, ||x_p|| <= k_x.lower.
+  for (const char* name : {"min_lambda_min_K_s", "min_lambda_min_B_s"}) {
+    const CertifiedConstant& k = report.get(name);
+    Interval norm_sq(0.0);
+    for (const auto& [coordinate, v] : k.witness) norm_sq += sqr(Interval(v));
+    const bool inside = certainly_le(norm_sq, sqr(Interval(c.k_x.lower())));
+    const Interval e = Interval(k.lower, inside ? k.upper : kInf);
+    (std::string(name) == "min_lambda_min_K_s" ? c.K_min : c.B_min) = e;
+  }
+  return c;
+}
+
+AlphaRange alpha_range(const ConditionConstants& c) {
+  RoundingScope rounding;
+  AlphaRange r;
+  const Interval k = c.k_g + c.k_K * c.k_x;
+  const Interval d = positive_part(c.K_min - k);
+  const Interval coupling = sqr(c.k_K * c.k_x);
+  const Interval a = sqrt(d / c.lambda_max_H);
+  const Interval b = coupling / (Interval(4.0) * c.lambda_max_H * d);
+  const Interval cc = c.B_min / c.lambda_max_H;
+  const Interval disc = sqr(cc) - Interval(4.0) * b;
+  const Interval root = sqrt(positive_part(disc));
+  r.lower = (cc - root) / Interval(2.0);
+  r.upper = min(a, (cc + root) / Interval(2.0));
+  r.exists = (c.K_min - k).lower() > 0.0 && disc.lower() > 0.0 && certainly_lt(r.lower, r.upper);
+  return r;
+}
+
+std::vector<ConditionResult> evaluate_conditions(const ConditionConstants& c, const Gains& g, const Interval& alpha) {
+  RoundingScope rounding;
+  std::vector<ConditionResult> out;
+  const Interval lam = c.lambda_max_H;
+  const Interval kp = smallest_eigenvalue(g.K_P), ki = smallest_eigenvalue(g.K_I), kd = smallest_eigenvalue(g.K_D);
+
+  ConditionResult c45 = make("45", "K_P, K_I, K_D positive definite (lambda_min > 0)", min(min(kp, ki), kd), Interval(0.0));
+  c45.advice = "every gain matrix must be symmetric positive definite, K_I included";
+  out.push_back(c45);
+
+  const IntervalMatrixX reduced = g.K_P - g.K_I / alpha;
+  ConditionResult c46 = make("46", "lambda_min(K_P - K_I/alpha) > alpha^2 lambda_max(H) + k_g", smallest_eigenvalue(reduced),
+                             sqr(alpha) * lam + c.k_g);
+  c46.advice = fmt::format("raise lambda_min(K_P - K_I/alpha) above {:.6g} (for K_P = p*I, K_I = i*I: p > {:.6g} + i/alpha)",
+                           c46.threshold.upper(), c46.threshold.upper());
+  out.push_back(c46);
+
+  ConditionResult printed = make("46-printed", "lambda_min(K_P) > alpha^2 lambda_max(H) + lambda_min(K_I)/alpha + k_g "
+                                               "(as printed; valid only for K_I a multiple of I)",
+                                 kp, sqr(alpha) * lam + ki / alpha + c.k_g);
+  printed.decides = false;
+  out.push_back(printed);
+
+  ConditionResult c47 = make("47", "lambda_min(K_D) > alpha lambda_max(H)", kd, alpha * lam);
+  c47.advice = fmt::format("raise lambda_min(K_D) above {:.6g}", c47.threshold.upper());
+  out.push_back(c47);
+
+  const Interval k = c.k_g + c.k_K * c.k_x;
+  ConditionResult c48 = make("48", "min_{||x_p||<=k_x} lambda_min(K_s) > alpha^2 lambda_max(H) + k_g + k_K k_x", c.K_min,
+                             sqr(alpha) * lam + k);
+  c48.advice = "a property of the suspension and alpha: lower alpha, or shrink the passive domain (smaller k_K, k_x)";
+  out.push_back(c48);
+
+  const Interval d = positive_part(c.K_min - k);
+  ConditionResult c49 = make("49", "min lambda_min(B_s) > alpha lambda_max(H) + (k_K k_x)^2 / (4 alpha (K - k))", c.B_min,
+                             alpha * lam + sqr(c.k_K * c.k_x) / (Interval(4.0) * alpha * d));
+  c49.advice = "a property of the suspension and alpha: choose alpha inside (50), or shrink the passive domain";
+  out.push_back(c49);
+
+  const AlphaRange range = alpha_range(c);
+  ConditionResult c50;
+  c50.id = "50";
+  c50.statement = "alpha inside the range (50)";
+  c50.value = alpha;
+  c50.threshold = hull(range.lower, range.upper);
+  c50.margin = min(alpha - range.lower, range.upper - alpha);
+  c50.truth = decide(c50.margin);
+  if (!range.exists && c50.truth == Truth::kHolds) c50.truth = Truth::kUndecided;
+  c50.advice = range.exists ? fmt::format("choose alpha in ({:.6g}, {:.6g})", range.lower.upper(), range.upper.lower())
+                            : "no alpha is proven to exist for these constants: the suspension is too soft or the "
+                              "coupling k_K k_x too large on this passive domain";
+  out.push_back(c50);
+
+  if (!c.complete)
+    for (auto& r : out)
+      if ((r.id == "48" || r.id == "49" || r.id == "50") && r.truth == Truth::kHolds) {  // they use k_x
+        r.truth = Truth::kUndecided;
+        r.advice = "not proven: " + c.missing + " could not be certified";
+      }
+  return out;
+}
+
+Verdict verdict_of(const std::vector<ConditionResult>& conditions) {
+  bool undecided = false;
+  for (const auto& r : conditions) {
+    if (!r.decides) continue;
+    if (r.truth == Truth::kViolated) return Verdict::kNotCertified;
+    undecided = undecided || r.truth == Truth::kUndecided;
+  }
+  return undecided ? Verdict::kInconclusive : Verdict::kCertified;
+}
+
+std::optional<double> choose_alpha(const ConditionConstants& c, const Gains& g) {
+  double ceiling;
+  {
+    RoundingScope rounding;
+    const Interval a = sqrt(positive_part(c.K_min - (c.k_g + c.k_K * c.k_x)) / c.lambda_max_H);
+    ceiling = std::isfinite(a.upper()) && a.upper() > 0 ? a.upper() : 10.0;
+  }
+  std::optional<double> best;
+  double best_score = -kInf;
+  constexpr int kSteps = 400;
+  for (int s = 1; s < kSteps; ++s) {
+    const double alpha = ceiling * s / kSteps;
+    double score = kInf;
+    for (const auto& r : evaluate_conditions(c, g, Interval(alpha))) {
+      if (!r.decides) continue;
+      const double scale = std::fmax(std::fabs(r.threshold.upper()), 1e-300);
+      score = std::fmin(score, r.margin.lower() / scale);
+    }
+    if (score > best_score) best_score = score, best = alpha;
+  }
+  return best;
+}
+
+}  // namespace fbv
