@@ -1,3 +1,13 @@
 find_package(benchmark REQUIRED)
+
 add_executable(bench_interval interval_bench.cpp)
 target_link_libraries(bench_interval PRIVATE fbv_core benchmark::benchmark)
+
+# Reuses the test suite's random model generator.
+add_executable(bench_dynamics dynamics_bench.cpp)
+target_include_directories(bench_dynamics PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(bench_dynamics PRIVATE fbv benchmark::benchmark)
+
+# Time to certify each constant of a shipped model: `bench_constants MODEL [gap]` prints a table.
+add_executable(bench_constants constants_bench.cpp)
+target_link_libraries(bench_constants PRIVATE fbv)
