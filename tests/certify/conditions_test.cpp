@@ -1,0 +1,113 @@
+#include "fbv/certify/conditions.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace fbv {
+namespace {
+
+// Point constants: the conditions are then decided exactly by the arithmetic.
+ConditionConstants point_constants() {
+  ConditionConstants c;
+  c.lambda_max_H = Interval(26.0);
+  c.k_g = Interval(13.0);
+  c.k_K = Interval(250.0);
+  c.k_x = Interval(0.07);
+  c.K_min = Interval(128.0);
+  c.B_min = Interval(40.0);
+  return c;
+}
+
+Gains scalar_gains(double p, double i, double d, int n = 3) {
+  RoundingScope rounding;
+  Gains g;
+  g.format = "fbverify";
+  g.K_P = IntervalMatrixX::Identity(n, n) * Interval(p);
+  g.K_I = IntervalMatrixX::Identity(n, n) * Interval(i);
+  g.K_D = IntervalMatrixX::Identity(n, n) * Interval(d);
+  return g;
+}
+
+const ConditionResult& find(const std::vector<ConditionResult>& rs, const std::string& id) {
+  for (const auto& r : rs)
+    if (r.id == id) return r;
+  throw std::out_of_range(id);
+}
+
+TEST(Conditions, AlphaRangeMatchesHandComputation) {
+  const ConditionConstants c = point_constants();
+  const double k = 13.0 + 250.0 * 0.07;            // 30.5
+  const double a = std::sqrt((128.0 - k) / 26.0);   // (51)
+  const double b = std::pow(250.0 * 0.07, 2) / (4 * 26.0 * (128.0 - k));  // (52) without the stray alpha
+  const double cc = 40.0 / 26.0;                    // (53)
+  const double lo = (cc - std::sqrt(cc * cc - 4 * b)) / 2, hi = std::min(a, (cc + std::sqrt(cc * cc - 4 * b)) / 2);
+  const AlphaRange r = alpha_range(c);
+  ASSERT_TRUE(r.exists);
+  EXPECT_TRUE(r.lower.contains(lo)) << to_string(r.lower) << " vs " << lo;
+  EXPECT_TRUE(r.upper.contains(hi)) << to_string(r.upper) << " vs " << hi;
+  EXPECT_LT(r.lower.width(), 1e-12);
+}
+
+TEST(Conditions, AlphaRangeIsEmptyWhenTheSuspensionIsTooSoft) {
+  ConditionConstants c = point_constants();
+  c.B_min = Interval(1.0);  // c^2 < 4b
+  EXPECT_FALSE(alpha_range(c).exists);
+  const auto rs = evaluate_conditions(c, scalar_gains(85, 25, 16), Interval(0.5));
+  EXPECT_EQ(find(rs, "49").truth, Truth::kViolated);
+  EXPECT_EQ(find(rs, "50").truth, Truth::kViolated);
+  EXPECT_EQ(verdict_of(rs), Verdict::kNotCertified);
+}
+
+// Condition (46): lambda_min(K_P - K_I/alpha) > alpha^2 lambda + k_g = 6.5 + 13 = 19.5 at alpha = 0.5.
+TEST(Conditions, GainJustAboveOrBelowThe46ThresholdFlipsIt) {
+  const ConditionConstants c = point_constants();
+  const double threshold = 0.25 * 26.0 + 13.0 + 25.0 / 0.5;  // K_P threshold for K_I = 25
+  EXPECT_EQ(find(evaluate_conditions(c, scalar_gains(threshold + 1e-9, 25, 16), Interval(0.5)), "46").truth, Truth::kHolds);
+  EXPECT_EQ(find(evaluate_conditions(c, scalar_gains(threshold - 1e-9, 25, 16), Interval(0.5)), "46").truth, Truth::kViolated);
+}
+
+TEST(Conditions, GainJustAboveOrBelowThe47ThresholdFlipsIt) {
+  const ConditionConstants c = point_constants();
+  EXPECT_EQ(find(evaluate_conditions(c, scalar_gains(85, 25, 13.0 + 1e-9), Interval(0.5)), "47").truth, Truth::kHolds);
+  EXPECT_EQ(find(evaluate_conditions(c, scalar_gains(85, 25, 13.0 - 1e-9), Interval(0.5)), "47").truth, Truth::kViolated);
+}
+
+TEST(Conditions, WideEnclosuresLeaveConditionsUndecidedNeverHolding) {
+  ConditionConstants c = point_constants();
+  c.k_g = Interval(5.0, 40.0);  // the truth could be on either side of the (46) threshold
+  const auto rs = evaluate_conditions(c, scalar_gains(0.25 * 26 + 20 + 50, 25, 16), Interval(0.5));
+  EXPECT_EQ(find(rs, "46").truth, Truth::kUndecided);
+  EXPECT_EQ(verdict_of(rs), Verdict::kInconclusive);
+}
+
+TEST(Conditions, NonPositiveDefiniteIntegralGainViolates45) {
+  const auto rs = evaluate_conditions(point_constants(), scalar_gains(85, 0, 16), Interval(0.5));
+  EXPECT_EQ(find(rs, "45").truth, Truth::kViolated);
+}
+
+TEST(Conditions, PrintedForm46IsReportedButDoesNotDecide) {
+  const auto rs = evaluate_conditions(point_constants(), scalar_gains(85, 25, 16), Interval(0.5));
+  EXPECT_FALSE(find(rs, "46-printed").decides);
+  EXPECT_EQ(verdict_of(rs), Verdict::kCertified);
+}
+
+TEST(Conditions, UnprovenKxMakesSuspensionConditionsUndecided) {
+  ConditionConstants c = point_constants();
+  c.complete = false;
+  c.missing = "k_x";
+  const auto rs = evaluate_conditions(c, scalar_gains(85, 25, 16), Interval(0.5));
+  EXPECT_EQ(find(rs, "48").truth, Truth::kUndecided);
+  EXPECT_EQ(verdict_of(rs), Verdict::kInconclusive);
+}
+
+TEST(Conditions, ChosenAlphaCertifiesWhenOneExists) {
+  const ConditionConstants c = point_constants();
+  const Gains g = scalar_gains(120, 25, 40);
+  const auto alpha = choose_alpha(c, g);
+  ASSERT_TRUE(alpha);
+  EXPECT_EQ(verdict_of(evaluate_conditions(c, g, Interval(*alpha))), Verdict::kCertified);
+}
+
+}  // namespace
+}  // namespace fbv
