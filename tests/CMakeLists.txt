@@ -31,3 +31,25 @@ if(TARGET dynamics_tests)
   target_include_directories(dynamics_tests PRIVATE ${orocos_kdl_INCLUDE_DIRS})
   target_link_libraries(dynamics_tests PRIVATE ${orocos_kdl_LIBRARIES})
 endif()
+
+# The model tests use MuJoCo as an independent oracle of H and C(x,xd)xd + g.
+if(TARGET model_tests)
+  find_package(mujoco REQUIRED)
+  # Debian 12's libmujoco-dev exports /usr/include/libqhull_r/, which only libqhull-dev (not a
+  # dependency; no public MuJoCo header needs it) provides: keep the include dirs that exist.
+  get_target_property(mujoco_includes mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
+  set(mujoco_existing_includes)
+  foreach(dir IN LISTS mujoco_includes)
+    if(EXISTS "${dir}")
+      list(APPEND mujoco_existing_includes "${dir}")
+    endif()
+  endforeach()
+  set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${mujoco_existing_includes}")
+  target_link_libraries(model_tests PRIVATE mujoco::mujoco)
+endif()
+
+# The CLI tests run the built fbverify binary.
+if(TARGET cli_tests)
+  add_dependencies(cli_tests fbverify)
+  target_compile_definitions(cli_tests PRIVATE FBV_BINARY="$<TARGET_FILE:fbverify>")
+endif()

@@ -1,10 +1,23 @@
 #include "fbv/io/yaml_input.hpp"
 
+#include <cctype>
 #include <fstream>
+#include <string_view>
 
 #include "fbv/model/expression.hpp"
 
 namespace fbv {
+namespace {
+
+bool spells_non_finite(std::string_view text) {
+  if (!text.empty() && (text[0] == '+' || text[0] == '-')) text.remove_prefix(1);
+  if (!text.empty() && text[0] == '.') text.remove_prefix(1);
+  std::string word(text);
+  for (char& c : word) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return word == "nan" || word == "inf" || word == "infinity";
+}
+
+}  // namespace
 
 YamlInput::YamlInput(const std::filesystem::path& file) : file_(file) {
   std::ifstream probe(file);
@@ -68,6 +81,9 @@ Interval YamlInput::number(const YAML::Node& scalar, const std::string& what) co
     return Interval::from_decimal(t);
   } catch (const std::invalid_argument&) {
   }
+  // YAML and C spell non-finite values as words (nan, .inf, -Infinity); as expressions they would
+  // be reported as unknown names, which hides what is wrong.
+  if (spells_non_finite(t)) throw error(scalar, what + " '" + t + "' is not a finite number: write a finite decimal");
   // Not a plain decimal: a constant expression ("pi/2", "-0.5*pi", "1/3").
   SourceLocation where = location(scalar);
   where.context = what;

@@ -69,7 +69,7 @@ class Loader {
     read_passive(root["passive"]);
     read_active(in_.require(root, "active"));
     read_locked(root["locked"]);
-    check_every_moving_joint_is_declared();
+    check_every_moving_joint_is_declared(root["active"]);
     model_.rigid.gravity = in_.vector3(in_.require(root, "gravity"), "gravity");
     build_tree();
     read_preload(root["preload"]);
@@ -169,13 +169,13 @@ class Loader {
     model_.coordinates.push_back(c);
   }
 
-  void check_every_moving_joint_is_declared() const {
+  // Reported at `active:`, the list the joint is missing from (or `locked:` is to be added next to).
+  void check_every_moving_joint_is_declared(const YAML::Node& active) const {
     for (const auto& j : urdf_.joints) {
       if (j.kind == UrdfJoint::Kind::kFixed || model_.coordinate_index(j.name) >= 0 || locked_value(j.name)) continue;
-      throw InputError({in_.file().string(), 0, 0, "model file"},
-                       "URDF joint '" + j.name + "' (" + urdf_.file.filename().string() + " line " +
-                           std::to_string(j.line) + ") is neither active nor locked: add it to `active:` or to `locked: {" +
-                           j.name + ": 0}`");
+      throw in_.error(active, "URDF joint '" + j.name + "' (" + urdf_.file.filename().string() + " line " +
+                                  std::to_string(j.line) + ") is neither active nor locked: add it to `active:` or to `locked: {" +
+                                  j.name + ": 0}`");
     }
   }
 
@@ -252,7 +252,10 @@ class Loader {
       const std::string name = in_.text(item);
       const int k = model_.coordinate_index(name);
       if (k < 0 || k >= model_.n_passive) throw in_.error(item, "'" + name + "' is not a passive coordinate");
-      for (int i = 0; i <= k; ++i)
+      if (model_.coordinates[k].type != JointType::kPrismatic)
+        throw in_.error(item, "'" + name + "' is a revolute passive joint: only a translational coordinate has a "
+                                           "constant weight term that a preload can cancel");
+      for (int i = 0; i < k; ++i)
         if (model_.coordinates[i].type != JointType::kPrismatic)
           throw in_.error(item, "'" + name + "' comes after the revolute passive joint '" + model_.coordinates[i].name +
                                     "': its weight term is not constant, so a preload cannot cancel it");

@@ -93,6 +93,16 @@ bool is_xacro(const TiXmlElement* root) {
   return false;
 }
 
+// Where the xacro expansion of `file` should go: robot.urdf.xacro -> robot.urdf, but never the
+// input itself (`xacro robot.urdf > robot.urdf` would truncate it before xacro reads it).
+std::string expanded_urdf_name(const std::filesystem::path& file) {
+  std::filesystem::path out = file.filename();
+  if (out.extension() == ".xacro") out = out.stem();
+  if (out.extension() != ".urdf") out.replace_extension(".urdf");
+  if (out == file.filename()) out = out.stem().string() + ".expanded.urdf";
+  return out.string();
+}
+
 Inertia<Interval> inertia_of(const XmlContext& ctx, const TiXmlElement* link, const std::string& name) {
   Inertia<Interval> in;
   const TiXmlElement* inertial = link->FirstChildElement("inertial");
@@ -177,14 +187,53 @@ UrdfRobot read_urdf(const std::filesystem::path& file) {
                      std::string("malformed XML: ") + doc.ErrorDesc());
   const TiXmlElement* root = doc.RootElement();
   if (!root) throw InputError({file.string()}, "empty XML document: expected <robot>");
-  if (is_xacro(root))
-    throw InputError(ctx.at(root),
-                     "this is a xacro file, not a URDF: expand it first with `xacro " +
-                         file.filename().string() + " > " + file.stem().string() +
-                         ".urdf` (ROS: `ros2 run xacro xacro " + file.filename().string() +
-                         " -o " + file.stem().string() + ".urdf`) and point the model file at the result");
+  if (is_xacro(root)) {
+    const std::string name = file.filename().string(), expanded = expanded_urdf_name(file);
+    throw InputError(ctx.at(root), "this is a xacro file, not a URDF: expand it first with `xacro " + name + " > " +
+                                       expanded + "` (ROS: `ros2 run xacro xacro " + name + " -o " + expanded +
+                                       "`) and point the model file at the result");
+  }
   if (std::string(root->Value()) != "robot")
     throw InputError(ctx.at(root), "root element is <" + std::string(root->Value()) + ">, expected <robot>");
+
+  // Every number that enters a bound is re-read from the XML, and read before urdfdom parses the
+  // file: a bad one (nan, 1e999, a typo) is then reported at its line, where urdfdom would only
+  // say which element it could not parse.
+  UrdfRobot robot;
+  robot.file = file;
+  for (const TiXmlElement* e = root->FirstChildElement("link"); e; e = e->NextSiblingElement("link")) {
+    UrdfLink link;
+    link.name = e->Attribute("name") ? e->Attribute("name") : "";
+    link.line = e->Row();
+    link.inertia = inertia_of(ctx, e, link.name);
+    robot.links[link.name] = link;
+  }
+  std::vector<const TiXmlElement*> joint_elements;
+  for (const TiXmlElement* e = root->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
+    UrdfJoint j;
+    j.name = e->Attribute("name") ? e->Attribute("name") : "";
+    j.line = e->Row();
+    const std::string type = e->Attribute("type") ? e->Attribute("type") : "";
+    j.origin = origin_of(ctx, e);
+    if (type == "revolute" || type == "continuous" || type == "prismatic") {
+      const Vector3<Interval> a = decimal_triple(ctx, e->FirstChildElement("axis"), "xyz", "1 0 0");
+      const Interval norm = sqrt(sqr(a[0]) + sqr(a[1]) + sqr(a[2]));
+      if (!certainly_gt(norm, Interval(0.0)))
+        throw InputError(ctx.at(e, "joint " + j.name), "joint axis is zero: give a non-zero <axis xyz=...>");
+      j.axis = a / norm;
+    }
+    if (type == "revolute" || type == "prismatic") {
+      const TiXmlElement* limit = e->FirstChildElement("limit");
+      if (limit && limit->Attribute("lower") && limit->Attribute("upper")) {
+        j.lower = decimal_attribute(ctx, limit, "lower", "0");
+        j.upper = decimal_attribute(ctx, limit, "upper", "0");
+        if (certainly_gt(*j.lower, *j.upper))
+          throw InputError(ctx.at(limit, "joint " + j.name), "<limit> lower is above upper");
+      }
+    }
+    robot.joints.push_back(std::move(j));
+    joint_elements.push_back(e);
+  }
 
   // Structure and joint kinds as urdfdom understands them.
   CollectingOutput output;
@@ -196,23 +245,11 @@ UrdfRobot read_urdf(const std::filesystem::path& file) {
   if (!parsed)
     throw InputError({file.string()}, "urdfdom rejected the URDF: " +
                                           (output.errors.empty() ? std::string("no details") : output.errors));
-
-  UrdfRobot robot;
   robot.name = parsed->getName();
-  robot.file = file;
   robot.root_link = parsed->getRoot()->name;
-
-  for (const TiXmlElement* e = root->FirstChildElement("link"); e; e = e->NextSiblingElement("link")) {
-    UrdfLink link;
-    link.name = e->Attribute("name") ? e->Attribute("name") : "";
-    link.line = e->Row();
-    link.inertia = inertia_of(ctx, e, link.name);
-    robot.links[link.name] = link;
-  }
-  for (const TiXmlElement* e = root->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
-    UrdfJoint j;
-    j.name = e->Attribute("name") ? e->Attribute("name") : "";
-    j.line = e->Row();
+  for (std::size_t k = 0; k < robot.joints.size(); ++k) {
+    UrdfJoint& j = robot.joints[k];
+    const TiXmlElement* e = joint_elements[k];
     const auto it = parsed->joints_.find(j.name);
     if (it == parsed->joints_.end()) throw InputError(ctx.at(e, "joint " + j.name), "urdfdom did not load this joint");
     const urdf::Joint& uj = *it->second;
@@ -232,24 +269,6 @@ UrdfRobot read_urdf(const std::filesystem::path& file) {
     }
     j.parent = uj.parent_link_name;
     j.child = uj.child_link_name;
-    j.origin = origin_of(ctx, e);
-    if (j.kind != UrdfJoint::Kind::kFixed) {
-      const Vector3<Interval> a = decimal_triple(ctx, e->FirstChildElement("axis"), "xyz", "1 0 0");
-      const Interval norm = sqrt(sqr(a[0]) + sqr(a[1]) + sqr(a[2]));
-      if (!certainly_gt(norm, Interval(0.0)))
-        throw InputError(ctx.at(e, "joint " + j.name), "joint axis is zero: give a non-zero <axis xyz=...>");
-      j.axis = a / norm;
-    }
-    if (j.kind == UrdfJoint::Kind::kRevolute || j.kind == UrdfJoint::Kind::kPrismatic) {
-      const TiXmlElement* limit = e->FirstChildElement("limit");
-      if (limit && limit->Attribute("lower") && limit->Attribute("upper")) {
-        j.lower = decimal_attribute(ctx, limit, "lower", "0");
-        j.upper = decimal_attribute(ctx, limit, "upper", "0");
-        if (certainly_gt(*j.lower, *j.upper))
-          throw InputError(ctx.at(limit, "joint " + j.name), "<limit> lower is above upper");
-      }
-    }
-    robot.joints.push_back(std::move(j));
   }
   return robot;
 }

@@ -1,0 +1,194 @@
+// Bad model input, one test per class: load_robot_model throws InputError on one line that
+// names the file (and the line where there is one) and says what is wrong. Each test breaks
+// the tiny valid model of test_models.hpp in exactly one place.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <string_view>
+#include <utility>
+
+#include "fbv/io/input_error.hpp"
+#include "fbv/model/robot_model.hpp"
+#include "test_models.hpp"
+
+namespace fbv::test {
+namespace {
+
+// The InputError loading `model` throws (a test failure if it throws nothing or another type).
+InputError load_error(const std::filesystem::path& model) {
+  try {
+    load_robot_model(model);
+    ADD_FAILURE() << model << " loaded without an error";
+  } catch (const InputError& e) {
+    return e;
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << model << " threw a non-InputError: " << e.what();
+  }
+  return InputError({}, "(no InputError)");
+}
+
+// The message is `file:line[:column]: ...` (just `file: ...` when line is 0), on one line, and
+// contains `says`.
+void expect_error_at(const InputError& e, const std::filesystem::path& file, int line,
+                     std::string_view says) {
+  const std::string what = e.what();
+  EXPECT_EQ(e.where().file, file.string()) << what;
+  EXPECT_EQ(e.where().line, line) << what;
+  const std::string prefix = file.string() + (line > 0 ? ":" + std::to_string(line) + ":" : ": ");
+  EXPECT_EQ(what.rfind(prefix, 0), 0u) << "expected the prefix '" << prefix << "': " << what;
+  EXPECT_NE(what.find(says), std::string::npos) << "expected '" << says << "' in: " << what;
+  EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+}
+
+// The tiny model with one defect in its model file: the error points at `at` in it.
+void expect_model_error(std::string_view from, std::string_view to, std::string_view at,
+                        std::string_view says) {
+  const ScratchDir dir;
+  const std::string text = replaced(std::string(kTinyModel), from, to);
+  const auto model = write_tiny_model(dir, text);
+  expect_error_at(load_error(model), model, at.empty() ? 0 : line_of(text, at), says);
+}
+
+// The tiny model with one defect in its URDF: the error points at `at` in the URDF.
+void expect_urdf_error(std::string_view from, std::string_view to, std::string_view at,
+                       std::string_view says) {
+  const ScratchDir dir;
+  const std::string text = replaced(std::string(kTinyUrdf), from, to);
+  const auto model = write_tiny_model(dir, kTinyModel, text);
+  expect_error_at(load_error(model), dir.path() / "robot.urdf", line_of(text, at), says);
+}
+
+TEST(ModelErrors, TinyModelIsValid) {
+  const ScratchDir dir;
+  const RobotModel robot = load_robot_model(write_tiny_model(dir));
+  EXPECT_EQ(robot.n_passive, 2);
+  EXPECT_EQ(robot.n_active, 1);
+}
+
+TEST(ModelErrors, UnreadableFile) {
+  const ScratchDir dir;
+  expect_error_at(load_error(dir.path() / "missing.yaml"), dir.path() / "missing.yaml", 0, "cannot read");
+  // A readable model file naming a URDF that is not there: the URDF is the file to blame.
+  const auto model = dir.write("model.yaml", kTinyModel);
+  expect_error_at(load_error(model), dir.path() / "robot.urdf", 0, "cannot read");
+}
+
+TEST(ModelErrors, MalformedYaml) {
+  expect_model_error("active: [shoulder]", "active: [shoulder", "locked:", "malformed YAML");
+}
+
+TEST(ModelErrors, MalformedUrdfXml) {
+  expect_urdf_error("  </link>\n  <link name=\"arm\">", "  <link name=\"arm\">", "</robot>", "malformed XML");
+}
+
+// The suggested command must not write over its own input.
+TEST(ModelErrors, XacroFileNamesTheXacroCommand) {
+  const std::string xacro = "<robot name=\"tiny\" xmlns:xacro=\"http://www.ros.org/wiki/xacro\">";
+  expect_urdf_error("<robot name=\"tiny\">", xacro, "<robot", "`xacro robot.urdf > robot.expanded.urdf`");
+  const ScratchDir dir;
+  const std::string text = replaced(std::string(kTinyUrdf), "<robot name=\"tiny\">", xacro);
+  dir.write("robot.urdf.xacro", text);
+  const auto model = dir.write("model.yaml", replaced(std::string(kTinyModel), "urdf: robot.urdf", "urdf: robot.urdf.xacro"));
+  expect_error_at(load_error(model), dir.path() / "robot.urdf.xacro", line_of(text, "<robot"),
+                  "`xacro robot.urdf.xacro > robot.urdf`");
+}
+
+TEST(ModelErrors, UnknownActiveJoint) {
+  expect_model_error("active: [shoulder]", "active: [sholder]", "active:", "no joint 'sholder'");
+}
+
+TEST(ModelErrors, UnknownLockedJoint) {
+  expect_model_error("locked: {wrist: 0}", "locked: {wirst: 0}", "locked:", "no joint 'wirst'");
+}
+
+TEST(ModelErrors, MovingJointNeitherActiveNorLocked) {
+  expect_model_error("locked: {wrist: 0}\n", "", "active:", "'wrist'");
+}
+
+TEST(ModelErrors, UnknownTopLevelKey) {
+  expect_model_error("parameters:", "parameter:", "parameter:", "unknown key `parameter`");
+}
+
+TEST(ModelErrors, FloatingJoint) {
+  expect_urdf_error("<joint name=\"wrist\" type=\"continuous\">", "<joint name=\"wrist\" type=\"floating\">",
+                    "<joint name=\"wrist\"", "floating");
+}
+
+TEST(ModelErrors, PlanarJoint) {
+  expect_urdf_error("<joint name=\"wrist\" type=\"continuous\">", "<joint name=\"wrist\" type=\"planar\">",
+                    "<joint name=\"wrist\"", "planar");
+}
+
+TEST(ModelErrors, MimicJoint) {
+  expect_urdf_error("<axis xyz=\"1 0 0\"/>", "<axis xyz=\"1 0 0\"/>\n    <mimic joint=\"shoulder\"/>",
+                    "<joint name=\"wrist\"", "mimic");
+}
+
+TEST(ModelErrors, NegativeMass) {
+  expect_urdf_error("<mass value=\"1.0\"/>", "<mass value=\"-1.0\"/>", "<mass value=\"-1.0\"/>", "negative mass");
+}
+
+TEST(ModelErrors, NonPsdInertia) {
+  expect_urdf_error("ixx=\"0.011\" ixy=\"0\"", "ixx=\"0.011\" ixy=\"0.5\"", "ixx=\"0.011\"",
+                    "not positive semi-definite");
+}
+
+TEST(ModelErrors, NonFiniteNumbers) {
+  const std::pair<const char*, const char*> cases[] = {{"nan", "finite"}, {"inf", "finite"}, {"1e999", "too large"}};
+  for (const auto& [bad, says] : cases) {
+    SCOPED_TRACE(bad);
+    const std::string mass = std::string("<mass value=\"") + bad + "\"/>";
+    expect_urdf_error("<mass value=\"1.0\"/>", mass, mass, says);
+    const std::string origin = std::string("<origin xyz=\"0.4 0 ") + bad + "\"";  // urdfdom's message has no line
+    expect_urdf_error("<origin xyz=\"0.4 0 0\"", origin, origin, says);
+    const std::string gravity = std::string("gravity: [0, 0, ") + bad + "]";
+    expect_model_error("gravity: [0, 0, -9.81]", gravity, gravity, says);
+  }
+}
+
+TEST(ModelErrors, WrongSuspensionMatrixSize) {
+  expect_model_error("- [\"10\", \"0\"]", "- [\"10\", \"0\", \"0\"]", "[\"10\"", "3 entries, expected 2");
+}
+
+// The line is the entry's; the column is the unknown name's within the expression, as
+// docs/model-format.md says (the expression parser's convention).
+TEST(ModelErrors, UnknownSymbolInSuspensionExpressionHasTheColumn) {
+  const ScratchDir dir;
+  const std::string text = replaced(std::string(kTinyModel), "k*(1 + pitch^2)", "k*(1 + pich^2)");
+  const auto model = write_tiny_model(dir, text);
+  const InputError e = load_error(model);
+  expect_error_at(e, model, line_of(text, "pich"), "unknown name 'pich' at column 8");
+  EXPECT_EQ(e.where().column, 8) << e.what();
+  EXPECT_EQ(e.where().context, "stiffness[1][1]") << e.what();
+}
+
+TEST(ModelErrors, SuspensionFileCoordinateNotMapped) {
+  const ScratchDir dir;
+  dir.write("suspension.yaml", R"yaml(coordinates: [height, pitch]
+stiffness: [["100", "0"], ["0", "100"]]
+damping: [["10", "0"], ["0", "10"]]
+)yaml");
+  const std::string text = replaced(std::string(kTinyModel), kTinyModel.substr(kTinyModel.find("suspension:")),
+                                    "suspension:\n  file: suspension.yaml\n");
+  const auto model = write_tiny_model(dir, text);
+  // The fix (a `coordinates:` map) goes into the model file's suspension block.
+  expect_error_at(load_error(model), model, line_of(text, "file: suspension.yaml"), "'height'");
+}
+
+TEST(ModelErrors, MissingPreloadWithPassiveJoints) {
+  expect_model_error("preload: {cancel_weight: [z]}\n", "", "", "missing `preload:`");
+}
+
+TEST(ModelErrors, PreloadOnCoordinateAfterRevolutePassiveJoint) {
+  const std::string z = "  - {name: z, type: prismatic, axis: [0, 0, 1], range: [-0.1, 0.1]}\n";
+  const std::string pitch = "  - {name: pitch, type: revolute, axis: [0, 1, 0], range: [-0.5, 0.5]}\n";
+  expect_model_error(z + pitch, pitch + z, "cancel_weight", "after the revolute passive joint 'pitch'");
+  expect_model_error("cancel_weight: [z]", "cancel_weight: [pitch]", "cancel_weight", "'pitch' is a revolute passive joint");
+}
+
+TEST(ModelErrors, PassiveRangeLoAboveHi) {
+  expect_model_error("range: [-0.1, 0.1]", "range: [0.1, -0.1]", "range: [0.1", "lo > hi");
+}
+
+}  // namespace
+}  // namespace fbv::test
