@@ -2,6 +2,8 @@
 // The reported ratio is the cost of soundness per arithmetic step.
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
+
 #include "fbv/core/interval.hpp"
 
 namespace {
@@ -35,4 +37,22 @@ BENCHMARK(BM_IntervalMulAdd);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+// Runs both benchmarks and prints the ratio interval / double from this same run, so the
+// figure does not depend on the machine.
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  class RatioReporter : public benchmark::ConsoleReporter {
+   public:
+    void ReportRuns(const std::vector<Run>& runs) override {
+      for (const Run& r : runs) (r.benchmark_name().find("Interval") != std::string::npos ? interval_ : double_) = r.GetAdjustedCPUTime();
+      ConsoleReporter::ReportRuns(runs);
+    }
+    double ratio() const { return interval_ / double_; }
+
+   private:
+    double interval_ = 0, double_ = 1;
+  } reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  std::printf("interval multiply-add / double multiply-add (same run): %.2f\n", reporter.ratio());
+  return 0;
+}

@@ -353,6 +353,7 @@ class Parser {
   [[noreturn]] void fail(std::size_t offset, const std::string& message) const {
     SourceLocation at = where_;
     at.column = column(offset);
+    at.column_in_context = true;
     throw InputError(at, message);
   }
 

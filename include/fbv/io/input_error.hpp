@@ -13,6 +13,9 @@ struct SourceLocation {
   int line = 0;      // 1-based; 0 when unknown
   int column = 0;    // 1-based; 0 when unknown
   std::string context;  // e.g. "suspension.stiffness[1][2]"
+  // The column counts within `context` (an expression's text), not within the file's line:
+  // it is then left out of the file:line:column prefix (the message states it).
+  bool column_in_context = false;
 };
 
 class InputError : public std::runtime_error {
@@ -24,7 +27,7 @@ class InputError : public std::runtime_error {
   static std::string format(const SourceLocation& w, const std::string& message) {
     std::string s = w.file.empty() ? std::string("<input>") : w.file;
     if (w.line > 0) s += ":" + std::to_string(w.line);
-    if (w.line > 0 && w.column > 0) s += ":" + std::to_string(w.column);
+    if (w.line > 0 && w.column > 0 && !w.column_in_context) s += ":" + std::to_string(w.column);
     s += ": ";
     if (!w.context.empty()) s += w.context + ": ";
     return s + message;
