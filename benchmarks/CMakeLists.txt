@@ -11,3 +11,10 @@ target_link_libraries(bench_dynamics PRIVATE fbv benchmark::benchmark)
 # Time to certify each constant of a shipped model: `bench_constants MODEL [gap]` prints a table.
 add_executable(bench_constants constants_bench.cpp)
 target_link_libraries(bench_constants PRIVATE fbv)
+
+# Certified enclosures versus Nelder-Mead (single and multi-start) and random sampling, on the
+# same functions and domains: `bench_sampling MODEL [options]` prints Markdown
+# (scripts/sampling-benchmark.sh writes benchmarks/results/sampling.md).
+find_package(NLopt REQUIRED)
+add_executable(bench_sampling sampling_bench.cpp)
+target_link_libraries(bench_sampling PRIVATE fbv NLopt::nlopt)

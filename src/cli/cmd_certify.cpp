@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "fbv/certify/certificate.hpp"
 #include "fbv/certify/conditions.hpp"
 #include "fbv/exit_codes.hpp"
 #include "fbv/io/constants_json.hpp"
@@ -15,7 +16,7 @@ namespace fbv::cli {
 namespace {
 
 struct CertifyArgs {
-  std::string gains, model, json_out;
+  std::string gains, model, json_out, cert;
   double gap = 1e-3, time_limit = 30;
   int threads = 0;
   bool json = false, quiet = false;
@@ -110,6 +111,9 @@ int certify(const CertifyArgs& a) {
   const Verdict verdict = verdict_of(conditions);
   const nlohmann::json j = result_json(verdict, alpha, chosen, conditions, report, gains);
   if (!a.json_out.empty()) std::ofstream(a.json_out) << j.dump(2) << "\n";
+  if (!a.cert.empty())
+    std::ofstream(a.cert) << make_certificate({robot, gains, report, alpha_enclosure, chosen, conditions, verdict}, a.cert).dump(1)
+                          << "\n";
   if (a.json)
     std::cout << j.dump(2) << "\n";
   else
@@ -130,6 +134,7 @@ void add_certify_options(CLI::App* cmd) {
   cmd->add_option("--time-limit", g_args.time_limit, "seconds per constant (default 30; 0: none)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--threads", g_args.threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--json-out", g_args.json_out, "also write the JSON result to this file");
+  cmd->add_option("--cert", g_args.cert, "write a certificate that `fbverify check` replays");
   cmd->add_flag("--json", g_args.json, "JSON output");
   cmd->add_flag("--quiet", g_args.quiet, "no progress line");
 }

@@ -1,5 +1,6 @@
 #include "fbv/constants/constants.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace fbv {
@@ -8,6 +9,21 @@ const CertifiedConstant& ConstantsReport::get(const std::string& name) const {
   for (const auto& c : constants)
     if (c.name == name) return c;
   throw std::out_of_range("no constant named " + name);
+}
+
+double ConstantProblem::estimate(std::span<const double> x) const {
+  const double v = objective->estimate(x);
+  if (!to_constant || std::isnan(v)) return v;
+  RoundingScope rounding;
+  return to_constant(v).midpoint();
+}
+
+ConstantProblem constant_problem(const RobotModel& robot, const std::string& name, double ball_radius) {
+  if (name == "lambda_max_H" || name == "lambda_min_H") return detail::mass_matrix_problem(robot, name);
+  if (name == "max_norm_g" || name == "k_g") return detail::gravity_problem(robot, name);
+  if (name == "k_C") return detail::coriolis_problem(robot);
+  if (name == "k_x") return detail::equilibrium_problem(robot);
+  return detail::suspension_problem(robot, name, ball_radius);  // throws for unknown names
 }
 
 namespace detail {
@@ -55,6 +71,18 @@ CertifiedConstant from_result(const std::string& name, Sense sense, const bnb::R
   c.cover_coordinates = coordinates;
   c.cover = r.cover;
   return c;
+}
+
+CertifiedConstant solve(const ConstantProblem& p, const ConstantsOptions& options) {
+  const auto engine = engine_options(options, p.name);
+  bnb::Result r = p.sense == Sense::kSupremum ? bnb::maximize(*p.objective, p.domain, engine)
+                                              : bnb::minimize(*p.objective, p.domain, engine);
+  if (p.to_constant) {
+    RoundingScope rounding;
+    r.lower = p.to_constant(r.lower).lower();
+    r.upper = p.to_constant(r.upper).upper();
+  }
+  return from_result(p.name, p.sense, r, p.coordinates);
 }
 
 }  // namespace detail

@@ -102,10 +102,18 @@ class CoriolisObjective : public bnb::Objective {
 
 }  // namespace
 
+ConstantProblem detail::coriolis_problem(const RobotModel& robot) {
+  ConstantProblem p;
+  p.name = "k_C";
+  p.sense = Sense::kSupremum;
+  p.objective = std::make_unique<CoriolisObjective>(robot);
+  p.domain = full_domain(robot);
+  p.coordinates = coordinate_names(robot, false);
+  return p;
+}
+
 CertifiedConstant k_C(const RobotModel& robot, const ConstantsOptions& options) {
-  CoriolisObjective objective(robot);
-  const bnb::Result r = bnb::maximize(objective, detail::full_domain(robot), detail::engine_options(options, "k_C"));
-  CertifiedConstant c = detail::from_result("k_C", Sense::kSupremum, r, detail::coordinate_names(robot, false));
+  CertifiedConstant c = detail::solve(constant_problem(robot, "k_C"), options);
   c.note = "upper: sqrt(sum_i rho(Gamma_i)^2) per box; lower: ||Gamma(x)[v,v]|| at the witness";
   return c;
 }

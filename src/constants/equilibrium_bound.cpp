@@ -62,22 +62,26 @@ class EquilibriumNormObjective : public bnb::Objective {
     return xp ? xp->head(np_).norm() : std::numeric_limits<double>::quiet_NaN();
   }
 
+  // A probe that is already a proven equilibrium is its own witness (so that replaying a
+  // recorded witness gives the same Krawczyk box, bit for bit); any other probe is first moved
+  // onto the equilibria by Newton's method.
   bnb::Witness witness(std::span<const double> probe) const override {
-    bnb::Witness w{std::vector<double>(probe.begin(), probe.end()), Interval::entire(), false};
-    const auto x = solve_passive(probe);
-    if (!x) return w;
-    for (double delta : {1e-12, 1e-10, 1e-8, 1e-6}) {
-      if (auto box = krawczyk_box(*x, delta)) {
-        w.point.assign(x->data(), x->data() + n_);
-        w.value = passive_norm(*box);
-        w.valid = true;
-        return w;
-      }
-    }
-    return w;
+    const Eigen::VectorXd as_given = Eigen::Map<const Eigen::VectorXd>(probe.data(), n_);
+    if (auto w = proven_equilibrium(as_given)) return *w;
+    if (const auto x = solve_passive(probe))
+      if (auto w = proven_equilibrium(*x)) return *w;
+    return {std::vector<double>(probe.begin(), probe.end()), Interval::entire(), false};
   }
 
  private:
+  std::optional<bnb::Witness> proven_equilibrium(const Eigen::VectorXd& x) const {
+    for (int i = 0; i < np_; ++i)
+      if (!passive_[i].contains(x[i])) return std::nullopt;
+    for (double delta : {1e-12, 1e-10, 1e-8, 1e-6})
+      if (auto box = krawczyk_box(x, delta)) return bnb::Witness{std::vector<double>(x.data(), x.data() + n_), passive_norm(*box), true};
+    return std::nullopt;
+  }
+
   // r = g_p,eff(x) + K_s(x_p) x_p: the passive rows of the equilibrium condition (32).
   template <class S, class M>
   VectorX<S> residual(const ModelTpl<M>& rigid, const VectorX<S>& x) const {
@@ -170,16 +174,24 @@ class EquilibriumNormObjective : public bnb::Objective {
 
 }  // namespace
 
+ConstantProblem detail::equilibrium_problem(const RobotModel& robot) {
+  ConstantProblem p;
+  p.name = "k_x";
+  p.sense = Sense::kSupremum;
+  p.objective = std::make_unique<EquilibriumNormObjective>(robot);
+  p.domain = full_domain(robot);
+  p.coordinates = coordinate_names(robot, false);
+  return p;
+}
+
 CertifiedConstant k_x(const RobotModel& robot, const ConstantsOptions& options) {
-  EquilibriumNormObjective objective(robot);
-  const bnb::Result r = bnb::maximize(objective, detail::full_domain(robot), detail::engine_options(options, "k_x"));
-  CertifiedConstant c = detail::from_result("k_x", Sense::kSupremum, r, detail::coordinate_names(robot, false));
+  CertifiedConstant c = detail::solve(constant_problem(robot, "k_x"), options);
   c.note = "max ||x_p|| over equilibria in D (exclusion of boxes where g_p,eff + K_s x_p != 0); "
            "lower: a Krawczyk-proven equilibrium";
   // Remaining boxes that touch the boundary of P could hold equilibria that leave P.
   const bnb::Box p = detail::passive_domain(robot);
   bool touches = false;
-  bnb::for_each_leaf(r.cover, [&](const bnb::Box& leaf, double bound) {
+  bnb::for_each_leaf(c.cover, [&](const bnb::Box& leaf, double bound) {
     if (bound == -std::numeric_limits<double>::infinity()) return;
     for (int i = 0; i < robot.n_passive; ++i)
       touches = touches || leaf[i].lower() <= p[i].lower() || leaf[i].upper() >= p[i].upper();

@@ -1,5 +1,7 @@
 // max_norm_g = max ||g_eff(x)|| and k_g >= max ||dg/dx||_2 over the domain. dg/dx is the
 // Hessian of P_g, hence symmetric: its spectral norm is max(|lambda_min|, |lambda_max|).
+#include <stdexcept>
+
 #include "fbv/bnb/function_objective.hpp"
 #include "fbv/constants/constants.hpp"
 #include "fbv/constants/matrix_eigen_objective.hpp"
@@ -7,12 +9,12 @@
 #include "fbv/dynamics/robot_quantities.hpp"
 
 namespace fbv {
+namespace {
 
-CertifiedConstant max_norm_g(const RobotModel& robot, const ConstantsOptions& options) {
-  const ModelTpl<double> point_model = robot.rigid.cast<double>();
+std::unique_ptr<bnb::Objective> squared_norm_of_g(const RobotModel& robot) {
   const int n = robot.nq();
   // ||g||^2 is smooth where ||g|| is not (at g = 0), so the search runs on the square.
-  auto squared_norm = [&](auto x) {
+  auto squared_norm = [&robot, n, point_model = robot.rigid.cast<double>()](auto x) {
     using S = typename decltype(x)::element_type;
     using Scalar = std::remove_const_t<S>;
     VectorX<Scalar> v(n);
@@ -26,28 +28,48 @@ CertifiedConstant max_norm_g(const RobotModel& robot, const ConstantsOptions& op
     for (int i = 0; i < n; ++i) s += sqr(g[i]);
     return s;
   };
-  auto objective = bnb::make_objective(squared_norm, n);
-  bnb::Result r = bnb::maximize(objective, detail::full_domain(robot), detail::engine_options(options, "max_norm_g"));
-  RoundingScope rounding;
-  r.lower = sqrt(Interval(std::fmax(r.lower, 0.0))).lower();
-  r.upper = sqrt(Interval(std::fmax(r.upper, 0.0))).upper();
-  CertifiedConstant c = detail::from_result("max_norm_g", Sense::kSupremum, r, detail::coordinate_names(robot, false));
-  c.note = "searched on ||g_eff||^2; bounds are square roots of its enclosure (cover bounds are of the square)";
-  return c;
+  return std::make_unique<bnb::FunctionObjective<decltype(squared_norm)>>(std::move(squared_norm), n);
 }
 
-CertifiedConstant k_g(const RobotModel& robot, const ConstantsOptions& options) {
-  const ModelTpl<double> point_model = robot.rigid.cast<double>();
-  auto jacobian = [&](const auto& x) {
+std::unique_ptr<bnb::Objective> gravity_jacobian_norm(const RobotModel& robot) {
+  auto jacobian = [&robot, point_model = robot.rigid.cast<double>()](const auto& x) {
     using S = typename std::decay_t<decltype(x)>::Scalar;
     if constexpr (std::is_same_v<S, double>)
       return gravity_jacobian(point_model, x);
     else
       return gravity_jacobian(robot.rigid, x);
   };
-  MatrixEigenObjective objective(jacobian, robot.nq(), EigenQuantity::kSpectralNorm);
-  const bnb::Result r = bnb::maximize(objective, detail::full_domain(robot), detail::engine_options(options, "k_g"));
-  return detail::from_result("k_g", Sense::kSupremum, r, detail::coordinate_names(robot, false));
+  return std::make_unique<MatrixEigenObjective<decltype(jacobian)>>(std::move(jacobian), robot.nq(),
+                                                                    EigenQuantity::kSpectralNorm);
+}
+
+}  // namespace
+
+ConstantProblem detail::gravity_problem(const RobotModel& robot, const std::string& name) {
+  ConstantProblem p;
+  p.name = name;
+  p.sense = Sense::kSupremum;
+  p.domain = full_domain(robot);
+  p.coordinates = coordinate_names(robot, false);
+  if (name == "max_norm_g") {
+    p.objective = squared_norm_of_g(robot);
+    p.to_constant = [](double v) { return sqrt(Interval(std::fmax(v, 0.0))); };
+  } else if (name == "k_g") {
+    p.objective = gravity_jacobian_norm(robot);
+  } else {
+    throw std::invalid_argument("not a gravity constant: " + name);
+  }
+  return p;
+}
+
+CertifiedConstant max_norm_g(const RobotModel& robot, const ConstantsOptions& options) {
+  CertifiedConstant c = detail::solve(constant_problem(robot, "max_norm_g"), options);
+  c.note = "searched on ||g_eff||^2; bounds are square roots of its enclosure (cover bounds are of the square)";
+  return c;
+}
+
+CertifiedConstant k_g(const RobotModel& robot, const ConstantsOptions& options) {
+  return detail::solve(constant_problem(robot, "k_g"), options);
 }
 
 }  // namespace fbv

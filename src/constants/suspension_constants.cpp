@@ -2,6 +2,8 @@
 //   k_K = n_p * max over P and i, j, k of |dK_s,ij/dx_k|   (27), likewise k_B (28);
 //   max_lambda_max_{K,B}_s over P, min_lambda_min_{K,B}_s over ||x_p|| <= k_x (48), (49),
 // eigenvalues of the symmetric part (K + K^T)/2: quadratic forms see only that part.
+#include <stdexcept>
+
 #include "fbv/bnb/function_objective.hpp"
 #include "fbv/constants/constants.hpp"
 #include "fbv/constants/matrix_eigen_objective.hpp"
@@ -17,10 +19,9 @@ MatrixX<S> suspension_matrix(const RobotModel& robot, Matrix which, const Vector
   return which == Matrix::kStiffness ? suspension_stiffness<S>(robot, x_p) : suspension_damping<S>(robot, x_p);
 }
 
-CertifiedConstant largest_partial(const RobotModel& robot, Matrix which, const std::string& name,
-                                  const ConstantsOptions& options) {
+// max over i, j, k of |dM_ij/dx_k|, as one function: abs and max have sound kink rules.
+std::unique_ptr<bnb::Objective> largest_partial_objective(const RobotModel& robot, Matrix which) {
   const int n = robot.n_passive;
-  // max over i, j, k of |dM_ij/dx_k|, as one function: abs and max have sound kink rules.
   auto largest = [&robot, which, n](auto x) {
     using S = std::remove_const_t<typename decltype(x)::element_type>;
     using D = Dual<S, Eigen::Dynamic>;
@@ -33,30 +34,17 @@ CertifiedConstant largest_partial(const RobotModel& robot, Matrix which, const s
         if (!m(i).is_constant()) best = max(best, abs(m(i).gradient()[k]));
     return best;
   };
-  auto objective = bnb::make_objective(largest, n);
-  bnb::Result r = bnb::maximize(objective, detail::passive_domain(robot), detail::engine_options(options, name));
-  RoundingScope rounding;
-  const Interval np(static_cast<double>(n));
-  r.lower = (Interval(r.lower) * np).lower();
-  r.upper = (Interval(r.upper) * np).upper();
-  CertifiedConstant c = detail::from_result(name, Sense::kSupremum, r, detail::coordinate_names(robot, true));
-  c.note = "n_p x max |dM_ij/dx_k| (27)-(28); cover bounds are of the max before the n_p factor";
-  return c;
+  return std::make_unique<bnb::FunctionObjective<decltype(largest)>>(std::move(largest), n);
 }
 
-CertifiedConstant suspension_eigenvalue(const RobotModel& robot, Matrix which, EigenQuantity quantity,
-                                        const std::string& name, const ConstantsOptions& options,
-                                        BoxConstraint infeasible = {}) {
+std::unique_ptr<bnb::Objective> eigenvalue_objective(const RobotModel& robot, Matrix which, EigenQuantity quantity,
+                                                     BoxConstraint infeasible = {}) {
   auto matrix = [&robot, which](const auto& x) {
     using S = typename std::decay_t<decltype(x)>::Scalar;
     return suspension_matrix<S>(robot, which, x);
   };
-  MatrixEigenObjective objective(matrix, robot.n_passive, quantity, std::move(infeasible));
-  const auto names = detail::coordinate_names(robot, true);
-  const auto engine = detail::engine_options(options, name);
-  if (quantity == EigenQuantity::kLargest)
-    return detail::from_result(name, Sense::kSupremum, bnb::maximize(objective, detail::passive_domain(robot), engine), names);
-  return detail::from_result(name, Sense::kInfimum, bnb::minimize(objective, detail::passive_domain(robot), engine), names);
+  return std::make_unique<MatrixEigenObjective<decltype(matrix)>>(std::move(matrix), robot.n_passive, quantity,
+                                                                  std::move(infeasible));
 }
 
 // Boxes whose every point has ||x_p|| > radius.
@@ -68,20 +56,53 @@ BoxConstraint outside_ball(double radius) {
   };
 }
 
+}  // namespace
+
+ConstantProblem detail::suspension_problem(const RobotModel& robot, const std::string& name, double ball_radius) {
+  ConstantProblem p;
+  p.name = name;
+  p.domain = passive_domain(robot);
+  p.coordinates = coordinate_names(robot, true);
+  if (name == "k_K" || name == "k_B") {
+    p.sense = Sense::kSupremum;
+    p.objective = largest_partial_objective(robot, name == "k_K" ? Matrix::kStiffness : Matrix::kDamping);
+    const Interval np(static_cast<double>(robot.n_passive));
+    p.to_constant = [np](double v) { return Interval(v) * np; };
+  } else if (name == "max_lambda_max_K_s" || name == "max_lambda_max_B_s") {
+    p.sense = Sense::kSupremum;
+    p.objective = eigenvalue_objective(robot, name == "max_lambda_max_K_s" ? Matrix::kStiffness : Matrix::kDamping,
+                                       EigenQuantity::kLargest);
+  } else if (name == "min_lambda_min_K_s" || name == "min_lambda_min_B_s") {
+    p.sense = Sense::kInfimum;
+    p.objective = eigenvalue_objective(robot, name == "min_lambda_min_K_s" ? Matrix::kStiffness : Matrix::kDamping,
+                                       EigenQuantity::kSmallest, outside_ball(ball_radius));
+  } else {
+    throw std::invalid_argument("unknown constant: " + name);
+  }
+  return p;
+}
+
+namespace {
+
+CertifiedConstant largest_partial(const RobotModel& robot, const std::string& name, const ConstantsOptions& options) {
+  CertifiedConstant c = detail::solve(constant_problem(robot, name), options);
+  c.note = "n_p x max |dM_ij/dx_k| (27)-(28); cover bounds are of the max before the n_p factor";
+  return c;
+}
 
 }  // namespace
 
 CertifiedConstant k_K(const RobotModel& robot, const ConstantsOptions& options) {
-  return largest_partial(robot, Matrix::kStiffness, "k_K", options);
+  return largest_partial(robot, "k_K", options);
 }
 CertifiedConstant k_B(const RobotModel& robot, const ConstantsOptions& options) {
-  return largest_partial(robot, Matrix::kDamping, "k_B", options);
+  return largest_partial(robot, "k_B", options);
 }
 CertifiedConstant max_lambda_max_K_s(const RobotModel& robot, const ConstantsOptions& options) {
-  return suspension_eigenvalue(robot, Matrix::kStiffness, EigenQuantity::kLargest, "max_lambda_max_K_s", options);
+  return detail::solve(constant_problem(robot, "max_lambda_max_K_s"), options);
 }
 CertifiedConstant max_lambda_max_B_s(const RobotModel& robot, const ConstantsOptions& options) {
-  return suspension_eigenvalue(robot, Matrix::kDamping, EigenQuantity::kLargest, "max_lambda_max_B_s", options);
+  return detail::solve(constant_problem(robot, "max_lambda_max_B_s"), options);
 }
 
 namespace {
@@ -89,12 +110,14 @@ namespace {
 // The proof uses the ball of the proven k_x (the largest the exact k_x can be); the witness is
 // searched in the ball of k_x's attained lower bound (the smallest it can be), so that the
 // witness value bounds the exact infimum from above whatever k_x exactly is.
-CertifiedConstant min_over_equilibrium_ball(const RobotModel& robot, Matrix which, const std::string& name,
-                                            const Interval& k_x, const ConstantsOptions& options) {
-  CertifiedConstant proof = suspension_eigenvalue(robot, which, EigenQuantity::kSmallest, name, options, outside_ball(k_x.upper()));
-  const CertifiedConstant attained = suspension_eigenvalue(robot, which, EigenQuantity::kSmallest, name, options,
-                                                           outside_ball(k_x.lower() * (1 - 1e-9)));
-  proof.upper = std::fmin(proof.upper, attained.upper);
+CertifiedConstant min_over_equilibrium_ball(const RobotModel& robot, const std::string& name, const Interval& k_x,
+                                            const ConstantsOptions& options) {
+  CertifiedConstant proof = detail::solve(constant_problem(robot, name, k_x.upper()), options);
+  const CertifiedConstant attained = detail::solve(constant_problem(robot, name, k_x.lower() * (1 - 1e-9)), options);
+  // The attained side is the witness value in the small ball only: the proof's own witness lies
+  // in the ball of k_x.upper, possibly outside the exact ball, where lambda_min can be smaller
+  // than the exact infimum (taking the smaller of the two made `upper` fall below it).
+  proof.upper = attained.upper;
   proof.witness = attained.witness;
   proof.note = "proven over ||x_p|| <= " + std::to_string(k_x.upper()) + " (k_x upper); witness within ||x_p|| <= " +
                std::to_string(k_x.lower()) + " (k_x lower)";
@@ -104,10 +127,10 @@ CertifiedConstant min_over_equilibrium_ball(const RobotModel& robot, Matrix whic
 }  // namespace
 
 CertifiedConstant min_lambda_min_K_s(const RobotModel& robot, const Interval& k_x, const ConstantsOptions& options) {
-  return min_over_equilibrium_ball(robot, Matrix::kStiffness, "min_lambda_min_K_s", k_x, options);
+  return min_over_equilibrium_ball(robot, "min_lambda_min_K_s", k_x, options);
 }
 CertifiedConstant min_lambda_min_B_s(const RobotModel& robot, const Interval& k_x, const ConstantsOptions& options) {
-  return min_over_equilibrium_ball(robot, Matrix::kDamping, "min_lambda_min_B_s", k_x, options);
+  return min_over_equilibrium_ball(robot, "min_lambda_min_B_s", k_x, options);
 }
 
 }  // namespace fbv

@@ -10,6 +10,9 @@
 //   k_x                                           src/constants/equilibrium_bound.cpp
 #pragma once
 
+#include <functional>
+#include <memory>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -55,6 +58,31 @@ struct ConstantsReport {
   const CertifiedConstant& get(const std::string& name) const;
 };
 
+// One constant as an optimisation problem: the objective (its rigorous inclusion function and
+// its fast point estimate), the domain over which it is maximised (kSupremum) or minimised
+// (kInfimum), and the map from the objective's value to the constant's. The functions below
+// solve exactly these problems; benchmarks/sampling_bench.cpp samples the same ones.
+// The objective refers to the robot: the problem must not outlive it.
+struct ConstantProblem {
+  std::string name;
+  Sense sense = Sense::kSupremum;
+  std::unique_ptr<bnb::Objective> objective;
+  bnb::Box domain;
+  std::vector<std::string> coordinates;  // the domain's dimensions, in order
+  // Increasing; an enclosure of the constant when the objective's value is v (max_norm_g is
+  // searched on ||g_eff||^2: sqrt(v); k_K, k_B: n_p v). Empty: the identity. Needs round-upward.
+  std::function<Interval(double)> to_constant;
+
+  // The constant's function at a point, from the objective's fast estimate: no rigour, NaN
+  // where the point is infeasible or the estimate fails (k_x: no equilibrium found).
+  double estimate(std::span<const double> x) const;
+};
+
+// The problem of the constant `name` (a name in compute_constants()'s report). For
+// min_lambda_min_K_s and min_lambda_min_B_s the feasible set is ||x_p|| <= ball_radius (ignored
+// by the other constants). Throws std::invalid_argument for an unknown name.
+ConstantProblem constant_problem(const RobotModel& robot, const std::string& name, double ball_radius = 0);
+
 // All constants, in dependency order (k_x before the eigenvalue bounds on ||x_p|| <= k_x).
 ConstantsReport compute_constants(const RobotModel& robot, const ConstantsOptions& options);
 
@@ -81,6 +109,14 @@ bnb::Options engine_options(const ConstantsOptions& options, const std::string& 
 CertifiedConstant from_result(const std::string& name, Sense sense, const bnb::Result& r,
                               const std::vector<std::string>& coordinates);
 std::vector<std::string> coordinate_names(const RobotModel& robot, bool passive_only);
+// Certifies a problem: maximise or minimise, map the bounds through to_constant (outward).
+CertifiedConstant solve(const ConstantProblem& problem, const ConstantsOptions& options);
+// The problems, by family (each built where its constants are documented, see the top).
+ConstantProblem mass_matrix_problem(const RobotModel& robot, const std::string& name);
+ConstantProblem gravity_problem(const RobotModel& robot, const std::string& name);
+ConstantProblem coriolis_problem(const RobotModel& robot);
+ConstantProblem equilibrium_problem(const RobotModel& robot);
+ConstantProblem suspension_problem(const RobotModel& robot, const std::string& name, double ball_radius);
 }  // namespace detail
 
 }  // namespace fbv

@@ -1,0 +1,27 @@
+// The certificate checker: replays a certificate without any search. Kept apart from the
+// search code (src/bnb, src/constants) so that what must be trusted stays small.
+//
+// It re-hashes the inputs, checks that the recorded domain is the model's, that every cover is
+// a complete bisection tree of the constant's domain (so its leaves partition it exactly),
+// re-evaluates every node of every cover with the constant's inclusion function (the same
+// objective the search used: src/constants), checks that the re-derived bound is at least as
+// tight as the claimed one and that the witness attains the claimed other side, and re-derives
+// every inequality in interval arithmetic from the claimed enclosures and the gains file.
+// NOT YET: `--exact` (re-evaluation with MPFI's proven elementary functions).
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace fbv {
+
+struct CheckReport {
+  std::vector<std::string> passed, failed, not_checked;
+  bool ok() const { return failed.empty(); }
+};
+
+// Throws InputError if the certificate cannot be read or is not a certificate.
+CheckReport check_certificate(const std::filesystem::path& certificate);
+
+}  // namespace fbv

@@ -1,0 +1,28 @@
+// fbverify check CERT: replays a certificate (see fbv/checker/check.hpp for what it covers).
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "fbv/checker/check.hpp"
+#include "fbv/exit_codes.hpp"
+
+namespace fbv::cli {
+
+void register_check(CLI::App& app, CommandRunner& runner) {
+  auto* cmd = app.add_subcommand("check", "replay a certificate without search");
+  static std::string certificate;
+  cmd->add_option("certificate", certificate, "certificate file (JSON)")->required();
+  cmd->callback([&runner] {
+    runner = [] {
+      return guarded([] {
+        const CheckReport r = check_certificate(certificate);
+        for (const auto& s : r.passed) std::cout << "ok      " << s << "\n";
+        for (const auto& s : r.failed) std::cout << "FAILED  " << s << "\n";
+        for (const auto& s : r.not_checked) std::cout << "note    " << s << "\n";
+        std::cout << (r.ok() ? "check: passed\n" : "check: FAILED\n");
+        return r.ok() ? exit_code::kSuccess : exit_code::kNotCertified;
+      });
+    };
+  });
+}
+
+}  // namespace fbv::cli

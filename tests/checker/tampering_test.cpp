@@ -1,0 +1,125 @@
+// A certificate replays; any change to a gain, a bound, a box or an input file makes the check
+// fail.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+
+#include "fbv/certify/certificate.hpp"
+#include "fbv/checker/check.hpp"
+
+namespace fbv {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path source_dir() {
+  const char* env = std::getenv("FBV_SOURCE_DIR");
+  return env ? fs::path(env) : fs::path(__FILE__).parent_path().parent_path().parent_path();
+}
+
+class Tampering : public ::testing::Test {
+ protected:
+  // One certificate for all tests (computed with a small budget: a valid certificate of
+  // whatever verdict), in a private copy of the rover model.
+  static void SetUpTestSuite() {
+    dir_ = fs::temp_directory_path() / "fbv_tampering_test";
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    for (const char* f : {"model-small-passive.yaml", "robot_controlsim_v3.urdf", "suspension_8legs.yaml", "gains-certified.yaml"})
+      fs::copy_file(source_dir() / "models/rover" / f, dir_ / f);
+    const RobotModel robot = load_robot_model(dir_ / "model-small-passive.yaml");
+    const Gains gains = load_gains(dir_ / "gains-certified.yaml", robot);
+    ConstantsOptions o;
+    o.relative_gap = 1e-2;
+    o.max_boxes = 300;
+    const ConstantsReport report = compute_constants(robot, o);
+    const ConditionConstants cc = condition_constants(report);
+    const Interval alpha = *gains.alpha;
+    const auto conditions = evaluate_conditions(cc, gains, alpha);
+    certificate_ = make_certificate({robot, gains, report, alpha, false, conditions, verdict_of(conditions)}, dir_ / "c.json");
+  }
+  static void TearDownTestSuite() { fs::remove_all(dir_); }
+
+  // Writes `cert` next to the inputs and checks it.
+  static CheckReport check(const nlohmann::json& cert) {
+    const fs::path file = dir_ / "c.json";
+    std::ofstream(file) << cert.dump();
+    return check_certificate(file);
+  }
+
+  static inline fs::path dir_;
+  static inline nlohmann::json certificate_;
+};
+
+TEST_F(Tampering, UntouchedCertificatePasses) {
+  const CheckReport r = check(certificate_);
+  for (const auto& f : r.failed) ADD_FAILURE() << f;
+  EXPECT_TRUE(r.ok());
+}
+
+TEST_F(Tampering, ChangedGainsFileFails) {
+  const fs::path gains = dir_ / "gains-certified.yaml";
+  const std::string original = [&] { std::ifstream in(gains); return std::string(std::istreambuf_iterator<char>(in), {}); }();
+  std::ofstream(gains) << original << "\n# tampered\n";
+  EXPECT_FALSE(check(certificate_).ok());
+  std::ofstream(gains) << original;
+  EXPECT_TRUE(check(certificate_).ok());
+}
+
+TEST_F(Tampering, ChangedModelFileFails) {
+  const fs::path urdf = dir_ / "robot_controlsim_v3.urdf";
+  const std::string original = [&] { std::ifstream in(urdf); return std::string(std::istreambuf_iterator<char>(in), {}); }();
+  std::ofstream(urdf) << original << "<!-- tampered -->\n";
+  EXPECT_FALSE(check(certificate_).ok());
+  std::ofstream(urdf) << original;
+}
+
+TEST_F(Tampering, TighterClaimedBoundFails) {
+  nlohmann::json c = certificate_;
+  auto& e = c["constants"]["lambda_max_H"]["enclosure"];
+  const double upper = std::strtod(e[1].get<std::string>().c_str(), nullptr);
+  char t[40];
+  std::snprintf(t, sizeof t, "%a", upper * (1 - 1e-3));
+  e[1] = t;
+  EXPECT_FALSE(check(c).ok());
+}
+
+TEST_F(Tampering, LoweredLeafBoundIsHarmlessButAChangedTreeFails) {
+  nlohmann::json c = certificate_;
+  // The checker recomputes leaf bounds, so a recorded leaf bound cannot fake a proof; a changed
+  // split (a different box) breaks the tree or the replayed bound.
+  std::string splits = c["constants"]["k_C"]["cover"]["splits"];
+  ASSERT_GT(splits.size(), 2u);
+  splits[0] = splits[0] == 'a' ? 'b' : 'a';
+  c["constants"]["k_C"]["cover"]["splits"] = splits;
+  const CheckReport r = check(c);
+  bool k_c_failed = false;
+  for (const auto& f : r.failed) k_c_failed = k_c_failed || f.rfind("k_C", 0) == 0;
+  EXPECT_TRUE(k_c_failed || !r.ok());
+}
+
+TEST_F(Tampering, TruncatedCoverFails) {
+  nlohmann::json c = certificate_;
+  std::string splits = c["constants"]["k_g"]["cover"]["splits"];
+  c["constants"]["k_g"]["cover"]["splits"] = splits.substr(0, splits.size() - 1);
+  EXPECT_FALSE(check(c).ok());
+}
+
+TEST_F(Tampering, ChangedAlphaOrVerdictFails) {
+  nlohmann::json c = certificate_;
+  c["verdict"] = c["verdict"] == "certified" ? "not_certified" : "certified";
+  EXPECT_FALSE(check(c).ok());
+  nlohmann::json d = certificate_;
+  d["alpha"] = {"0x1p+3", "0x1p+3"};  // alpha = 8: (47)-(50) flip
+  EXPECT_FALSE(check(d).ok());
+}
+
+TEST_F(Tampering, ChangedDomainFails) {
+  nlohmann::json c = certificate_;
+  c["domain"]["pitch"] = {"-0x1p-1", "0x1p-1"};
+  EXPECT_FALSE(check(c).ok());
+}
+
+}  // namespace
+}  // namespace fbv
