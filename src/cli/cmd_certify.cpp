@@ -91,12 +91,8 @@ int certify(const CertifyArgs& a) {
   const Gains gains = load_gains(a.gains, robot);
   if (robot.n_passive == 0)
     throw InputError({model_path.string()}, "the model has no passive coordinates: conditions (48)-(50) need a suspension");
-  ConstantsOptions o;
-  o.relative_gap = a.gap;
-  o.time_limit_seconds = a.time_limit;
-  o.threads = a.threads;
-  o.progress = !a.quiet && !a.json;
-  const ConstantsReport report = compute_constants(robot, o);
+  const ConstantsReport report =
+      compute_constants(robot, constants_options(a.gap, a.time_limit, a.threads, !a.quiet && !a.json));
   const ConditionConstants constants = condition_constants(report);
   double alpha;
   bool chosen = false;

@@ -27,12 +27,8 @@ std::string witness_text(const CertifiedConstant& c) {
 
 int constants(const ConstantsArgs& a) {
   const RobotModel robot = load_robot_model(a.model);
-  ConstantsOptions o;
-  o.relative_gap = a.gap;
-  o.time_limit_seconds = a.time_limit;
-  o.threads = a.threads;
-  o.progress = !a.quiet && !a.json;
-  const ConstantsReport report = compute_constants(robot, o);
+  const ConstantsReport report =
+      compute_constants(robot, constants_options(a.gap, a.time_limit, a.threads, !a.quiet && !a.json));
   if (a.json) {
     std::cout << constants_to_json(report).dump(2) << "\n";
     return exit_code::kSuccess;

@@ -27,6 +27,15 @@ int run_selected(CLI::App& app) {
   return g_runner();
 }
 
+ConstantsOptions constants_options(double gap, double time_limit, int threads, bool progress) {
+  ConstantsOptions o;
+  o.relative_gap = gap;
+  o.time_limit_seconds = time_limit;
+  o.threads = threads;
+  o.progress = progress;
+  return o;
+}
+
 int guarded(const std::function<int()>& body) {
   try {
     return body();

@@ -4,6 +4,8 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 
+#include "fbv/constants/constants.hpp"
+
 namespace fbv::cli {
 
 using CommandRunner = std::function<int()>;
@@ -14,6 +16,9 @@ int run_selected(CLI::App& app);
 
 // Runs a command body, mapping input errors to exit code 3 with a one-line message.
 int guarded(const std::function<int()>& body);
+
+// The search options shared by `constants` and `certify`.
+ConstantsOptions constants_options(double gap, double time_limit, int threads, bool progress);
 
 // One registration per command file.
 void register_selftest(CLI::App& app, CommandRunner& runner);
