@@ -113,14 +113,16 @@ namespace {
 CertifiedConstant min_over_equilibrium_ball(const RobotModel& robot, const std::string& name, const Interval& k_x,
                                             const ConstantsOptions& options) {
   CertifiedConstant proof = detail::solve(constant_problem(robot, name, k_x.upper()), options);
-  const CertifiedConstant attained = detail::solve(constant_problem(robot, name, k_x.lower() * (1 - 1e-9)), options);
+  // No proven equilibrium (k_x.lower = -inf): the exact k_x may be 0, and so the ball {0}.
+  const double witness_radius = std::fmax(k_x.lower(), 0.0) * (1 - 1e-9);
+  const CertifiedConstant attained = detail::solve(constant_problem(robot, name, witness_radius), options);
   // The attained side is the witness value in the small ball only: the proof's own witness lies
   // in the ball of k_x.upper, possibly outside the exact ball, where lambda_min can be smaller
   // than the exact infimum (taking the smaller of the two made `upper` fall below it).
   proof.upper = attained.upper;
   proof.witness = attained.witness;
   proof.note = "proven over ||x_p|| <= " + std::to_string(k_x.upper()) + " (k_x upper); witness within ||x_p|| <= " +
-               std::to_string(k_x.lower()) + " (k_x lower)";
+               std::to_string(std::fmax(k_x.lower(), 0.0)) + " (k_x lower)";
   return proof;
 }
 

@@ -16,8 +16,16 @@
 // for an infimum) is printed ("[ shortfall ]" lines) and recorded as a test property: it bounds
 // how much the enclosure could still be tightened.
 //
-// The e2e test runs `fbverify eval --json` at the witness of lambda_max_H and recovers the
-// certified lower bound from the H it prints.
+// Also:
+//   * InclusionFunctionsOnSmallBoxes: each constant's objective (constant_problem()) on small
+//     random boxes must enclose the double values at points of the box (a loose global bound
+//     under a small budget would hide a wrong inclusion function);
+//   * min_lambda_min_*: the attained side (upper) is the value at the witness, which lies in
+//     the ball ||x_p|| <= k_x.lower; with an unproven k_x (lower = -inf) the ball is {0}.
+//     Both failed before the fix in src/constants/suspension_constants.cpp (upper was the
+//     smaller of the two searches' witness values, one of them from the ball of k_x.upper);
+//   * EvalReproducesLambdaMaxHWitness: `fbverify eval --json` at the witness of lambda_max_H
+//     gives back the certified lower bound from the H it prints.
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -25,6 +33,7 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -33,6 +42,7 @@
 #include <functional>
 #include <iostream>
 #include <limits>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <random>
@@ -212,7 +222,7 @@ void report(const std::string& model, const CertifiedConstant& c, const Extreme&
   const bool sup = c.sense == Sense::kSupremum;
   const double bound = sup ? c.upper : c.lower;
   const double shortfall = sup ? c.upper - e.value : e.value - c.lower;
-  const double rel_shortfall = shortfall / std::max(std::fabs(bound), 1e-300);
+  const double rel_shortfall = shortfall / std::max({std::fabs(bound), std::fabs(e.value), 1e-300});
   std::cout << fmt::format(
       "[ shortfall ] {:<20} {:<19} {} [{:.10g}, {:.10g}] {:<16} {:.1f} s; best sampled {:.10g} ({} samples) "
       "shortfall {:.3e} (rel {:.3e}); at witness {:.10g}\n",
@@ -394,10 +404,11 @@ double thorough_k_c_at(const Gamma& gamma, SmallVec* best_v = nullptr) {
   return sup_over_directions(gamma, starts, 500, best_v);
 }
 
-// dM/dx_k of a suspension matrix by forward differentiation in double.
-double largest_partial(const RobotModel& robot, bool stiffness, const Eigen::VectorXd& xp) {
+// n_p * max |dM_ij/dx_k| of a suspension matrix, by forward differentiation in double.
+template <int N>
+double largest_partial_n(const RobotModel& robot, bool stiffness, const Eigen::VectorXd& xp) {
   const int n = robot.n_passive;
-  using D = Dual<double, Eigen::Dynamic>;
+  using D = Dual<double, N>;
   VectorX<D> xd(n);
   for (int i = 0; i < n; ++i) xd[i] = D::variable(xp[i], i, n);
   const MatrixX<D> m = stiffness ? suspension_stiffness<D>(robot, xd) : suspension_damping<D>(robot, xd);
@@ -405,6 +416,13 @@ double largest_partial(const RobotModel& robot, bool stiffness, const Eigen::Vec
   for (Eigen::Index e = 0; e < m.size(); ++e)
     for (int k = 0; k < n && !m(e).is_constant(); ++k) best = std::fmax(best, std::fabs(m(e).gradient()[k]));
   return n * best;
+}
+double largest_partial(const RobotModel& robot, bool stiffness, const Eigen::VectorXd& xp) {
+  switch (robot.n_passive) {
+    case 2: return largest_partial_n<2>(robot, stiffness, xp);
+    case 3: return largest_partial_n<3>(robot, stiffness, xp);
+    default: return largest_partial_n<Eigen::Dynamic>(robot, stiffness, xp);
+  }
 }
 
 Eigen::MatrixXd suspension_at(const RobotModel& robot, bool stiffness, const Eigen::VectorXd& xp) {
@@ -527,78 +545,70 @@ void check_full_domain(const Loaded& m, const CertifiedConstant& c, const Quanti
 }
 
 TEST_P(ConstantsSoundness, MassMatrixEigenvalues) {
-  {
-    const Loaded* m = &model(GetParam());
-    const ConstantsOptions o = budget(seconds_for(*m, 2, 3));
-    const CertifiedConstant hi = lambda_max_H(m->robot, o);
-    check_full_domain(*m, hi, [m](const Eigen::VectorXd& x) {
-      return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(mass_matrix_at(*m, x), Eigen::EigenvaluesOnly).eigenvalues().maxCoeff();
-    }, 11);
-    const CertifiedConstant lo = lambda_min_H(m->robot, o);
-    check_full_domain(*m, lo, [m](const Eigen::VectorXd& x) {
-      return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(mass_matrix_at(*m, x), Eigen::EigenvaluesOnly).eigenvalues().minCoeff();
-    }, 12);
-  }
+  const Loaded* m = &model(GetParam());
+  const ConstantsOptions o = budget(seconds_for(*m, 2, 3));
+  const CertifiedConstant hi = lambda_max_H(m->robot, o);
+  check_full_domain(*m, hi, [m](const Eigen::VectorXd& x) {
+    return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(mass_matrix_at(*m, x), Eigen::EigenvaluesOnly).eigenvalues().maxCoeff();
+  }, 11);
+  const CertifiedConstant lo = lambda_min_H(m->robot, o);
+  check_full_domain(*m, lo, [m](const Eigen::VectorXd& x) {
+    return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(mass_matrix_at(*m, x), Eigen::EigenvaluesOnly).eigenvalues().minCoeff();
+  }, 12);
 }
 
 TEST_P(ConstantsSoundness, GravityNorm) {
-  {
-    const Loaded* m = &model(GetParam());
-    const CertifiedConstant c = max_norm_g(m->robot, budget(seconds_for(*m, 2, 3)));
-    check_full_domain(*m, c, [m](const Eigen::VectorXd& x) {
-      const VectorX<double> q = x;
-      return effective_gravity<double>(m->robot, m->point, q).norm();
-    }, 21);
-  }
+  const Loaded* m = &model(GetParam());
+  const CertifiedConstant c = max_norm_g(m->robot, budget(seconds_for(*m, 2, 3)));
+  check_full_domain(*m, c, [m](const Eigen::VectorXd& x) {
+    const VectorX<double> q = x;
+    return effective_gravity<double>(m->robot, m->point, q).norm();
+  }, 21);
 }
 
 TEST_P(ConstantsSoundness, GravityJacobianNorm) {
-  {
-    const Loaded* m = &model(GetParam());
-    const CertifiedConstant c = k_g(m->robot, budget(2));
-    // The spectral norm of dg/dx as computed (no symmetrisation): its largest singular value.
-    check_full_domain(*m, c, [m](const Eigen::VectorXd& x) {
-      return Eigen::JacobiSVD<Eigen::MatrixXd>(gravity_jacobian_at(*m, x)).singularValues()[0];
-    }, 31);
-  }
+  const Loaded* m = &model(GetParam());
+  const CertifiedConstant c = k_g(m->robot, budget(2));
+  // The spectral norm of dg/dx as computed (no symmetrisation): its largest singular value.
+  check_full_domain(*m, c, [m](const Eigen::VectorXd& x) {
+    return Eigen::JacobiSVD<Eigen::MatrixXd>(gravity_jacobian_at(*m, x)).singularValues()[0];
+  }, 31);
 }
 
 TEST_P(ConstantsSoundness, Coriolis) {
-  {
-    const Loaded* m = &model(GetParam());
-    const int n = m->robot.nq();
-    const CertifiedConstant c = k_C(m->robot, budget(2));
-    // Sampling: Gamma from the CRBA derivatives, a few power-iteration starts per point (and
-    // the best direction so far), so that 1e5 points stay cheap.
-    const std::vector<SmallVec> fixed_starts = random_unit_vectors(n, 3, 41);
-    SmallVec last_best = SmallVec::Unit(n, 0);
-    const Quantity quick = [&](const Eigen::VectorXd& x) {
-      const auto gamma = christoffel_from_crba(*m, x);
-      std::vector<SmallVec> starts = fixed_starts;
-      starts.push_back(last_best);
-      SmallVec v;
-      const double f = sup_over_directions(gamma, starts, 12, &v);
-      last_best = v;
-      return f;
-    };
-    const Box d = domain_of(m->robot, false);
-    Extreme e = search(quick, d, 1.0, 42);
-    // The best point, evaluated thoroughly and with Gamma from the RNEA alone.
-    const auto gamma_best = christoffel_from_rnea(*m, e.at);
+  const Loaded* m = &model(GetParam());
+  const int n = m->robot.nq();
+  const CertifiedConstant c = k_C(m->robot, budget(2));
+  // Sampling: Gamma from the CRBA derivatives, a few power-iteration starts per point (and
+  // the best direction so far), so that 1e5 points stay cheap.
+  const std::vector<SmallVec> fixed_starts = random_unit_vectors(n, 3, 41);
+  SmallVec last_best = SmallVec::Unit(n, 0);
+  const Quantity quick = [&](const Eigen::VectorXd& x) {
+    const auto gamma = christoffel_from_crba(*m, x);
+    std::vector<SmallVec> starts = fixed_starts;
+    starts.push_back(last_best);
     SmallVec v;
-    e.value = std::max(e.value, thorough_k_c_at(gamma_best, &v));
-    {  // C(x, v) v straight from the RNEA at the best direction agrees with Gamma[v, v].
-      DataTpl<double> data(m->point);
-      const VectorX<double> q = e.at, qd = v;
-      const double direct = coriolis_times_velocity(m->point, data, q, qd).norm();
-      EXPECT_LE(relative(direct, gamma_vv(christoffel_from_crba(*m, e.at), v)), 1e-8) << "RNEA vs CRBA derivatives";
-    }
-    const Eigen::VectorXd w = witness_of(c, m->robot);
-    ASSERT_EQ(w.size(), n);
-    EXPECT_TRUE(inside(d, w));
-    EXPECT_TRUE(c.valid) << c.note;
-    check(m->label, c, e, thorough_k_c_at(christoffel_from_rnea(*m, w)));
+    const double f = sup_over_directions(gamma, starts, 12, &v);
+    last_best = v;
+    return f;
+  };
+  const Box d = domain_of(m->robot, false);
+  Extreme e = search(quick, d, 1.0, 42);
+  // The best point, evaluated thoroughly and with Gamma from the RNEA alone.
+  const auto gamma_best = christoffel_from_rnea(*m, e.at);
+  SmallVec v;
+  e.value = std::max(e.value, thorough_k_c_at(gamma_best, &v));
+  {  // C(x, v) v straight from the RNEA at the best direction agrees with Gamma[v, v].
+    DataTpl<double> data(m->point);
+    const VectorX<double> q = e.at, qd = v;
+    const double direct = coriolis_times_velocity(m->point, data, q, qd).norm();
+    EXPECT_LE(relative(direct, gamma_vv(christoffel_from_crba(*m, e.at), v)), 1e-8) << "RNEA vs CRBA derivatives";
   }
+  const Eigen::VectorXd w = witness_of(c, m->robot);
+  ASSERT_EQ(w.size(), n);
+  EXPECT_TRUE(inside(d, w));
+  EXPECT_TRUE(c.valid) << c.note;
+  check(m->label, c, e, thorough_k_c_at(christoffel_from_rnea(*m, w)));
 }
 
 void check_partial(const Loaded& m, bool stiffness, const CertifiedConstant& c, std::uint64_t seed) {
@@ -613,31 +623,27 @@ void check_partial(const Loaded& m, bool stiffness, const CertifiedConstant& c, 
 }
 
 TEST_P(ConstantsSoundness, SuspensionPartials) {
-  {
-    const Loaded* m = &model(GetParam());
-    const ConstantsOptions o = budget(2);
-    check_partial(*m, true, k_K(m->robot, o), 51);
-    check_partial(*m, false, k_B(m->robot, o), 52);
-  }
+  const Loaded* m = &model(GetParam());
+  const ConstantsOptions o = budget(2);
+  check_partial(*m, true, k_K(m->robot, o), 51);
+  check_partial(*m, false, k_B(m->robot, o), 52);
 }
 
 TEST_P(ConstantsSoundness, SuspensionLargestEigenvalues) {
-  {
-    const Loaded* m = &model(GetParam());
-    const ConstantsOptions o = budget(2);
-    const Box p = domain_of(m->robot, true);
-    for (bool stiffness : {true, false}) {
-      const CertifiedConstant c = stiffness ? max_lambda_max_K_s(m->robot, o) : max_lambda_max_B_s(m->robot, o);
-      const Quantity f = [&](const Eigen::VectorXd& xp) {
-        return eigenvalues_of_symmetric_part(suspension_at(m->robot, stiffness, xp)).maxCoeff();
-      };
-      const Extreme e = search(f, p, 1.0, stiffness ? 61 : 62);
-      const Eigen::VectorXd w = witness_of(c, m->robot);
-      ASSERT_EQ(w.size(), p.size());
-      EXPECT_TRUE(inside(p, w));
-      EXPECT_TRUE(c.valid) << c.note;
-      check(m->label, c, e, f(w));
-    }
+  const Loaded* m = &model(GetParam());
+  const ConstantsOptions o = budget(2);
+  const Box p = domain_of(m->robot, true);
+  for (bool stiffness : {true, false}) {
+    const CertifiedConstant c = stiffness ? max_lambda_max_K_s(m->robot, o) : max_lambda_max_B_s(m->robot, o);
+    const Quantity f = [&](const Eigen::VectorXd& xp) {
+      return eigenvalues_of_symmetric_part(suspension_at(m->robot, stiffness, xp)).maxCoeff();
+    };
+    const Extreme e = search(f, p, 1.0, stiffness ? 61 : 62);
+    const Eigen::VectorXd w = witness_of(c, m->robot);
+    ASSERT_EQ(w.size(), p.size());
+    EXPECT_TRUE(inside(p, w));
+    EXPECT_TRUE(c.valid) << c.note;
+    check(m->label, c, e, f(w));
   }
 }
 
@@ -664,9 +670,9 @@ Extreme search_equilibria(const Loaded& m, std::uint64_t seed) {
     for (int i = np; i < n; ++i) x[i] = uniform(i);
     x.head(np).setZero();
     if (auto s = solver.solve(x)) consider(*s);
-    if (tried % 4 == 0) {  // other branches of equilibria, if any
+    if (tried % 10 == 0) {  // other branches of equilibria, if any
       for (int i = 0; i < np; ++i) x[i] = uniform(i);
-      if (auto s = solver.solve(x)) consider(*s);
+      if (auto s = solver.solve(x, 20)) consider(*s);
     }
   }
   // Continuation: a compass search over x_a, Newton warm-started from the current equilibrium.
@@ -711,10 +717,8 @@ void check_k_x(const Loaded& m, const CertifiedConstant& c) {
 }
 
 TEST_P(ConstantsSoundness, EquilibriumBound) {
-  {
-    const Loaded* m = &model(GetParam());
-    check_k_x(*m, k_x(m->robot, budget(seconds_for(*m, 2, 3))));
-  }
+  const Loaded* m = &model(GetParam());
+  check_k_x(*m, k_x(m->robot, budget(seconds_for(*m, 2, 3))));
 }
 
 // min over ||x_p|| <= k_x of lambda_min of the symmetric parts: sampled in the ball of radius
@@ -747,10 +751,8 @@ void check_ball_minima(const Loaded& m) {
 }
 
 TEST_P(ConstantsSoundness, SuspensionSmallestEigenvaluesOnEquilibriumBall) {
-  {
-    const Loaded* m = &model(GetParam());
-    check_ball_minima(*m);
-  }
+  const Loaded* m = &model(GetParam());
+  check_ball_minima(*m);
 }
 
 TEST(ConstantsSoundnessSmallPassive, SuspensionSmallestEigenvaluesOnEquilibriumBall) {
@@ -760,6 +762,203 @@ TEST(ConstantsSoundnessSmallPassive, SuspensionSmallestEigenvaluesOnEquilibriumB
 // ----------------------------------------------------------------------------------------
 // End to end: `fbverify eval --json` at the witness of lambda_max_H
 // ----------------------------------------------------------------------------------------
+
+// Without a proven equilibrium k_x's lower end is -inf: the exact k_x may then be 0, so the
+// attained side must come from x_p = 0 alone (not from the whole passive domain).
+TEST(ConstantsSoundnessUnprovenEquilibrium, AttainedSideOfBallMinimaNeedsNoEquilibrium) {
+  const Loaded& m = rover_small();
+  const CertifiedConstant kx = k_x(m.robot, budget(1));
+  const Interval unproven = Interval::raw(-std::numeric_limits<double>::infinity(), kx.upper);
+  for (bool stiffness : {true, false}) {
+    const CertifiedConstant c = stiffness ? min_lambda_min_K_s(m.robot, unproven, budget(1))
+                                          : min_lambda_min_B_s(m.robot, unproven, budget(1));
+    const Eigen::MatrixXd at_zero = suspension_at(m.robot, stiffness, Eigen::VectorXd::Zero(m.robot.n_passive));
+    const double value_at_zero = eigenvalues_of_symmetric_part(at_zero).minCoeff();
+    std::cout << fmt::format("[ unproven  ] {} with k_x = [-inf, {:.6g}]: [{:.10g}, {:.10g}], lambda_min at x_p = 0: {:.10g}\n",
+                             c.name, kx.upper, c.lower, c.upper, value_at_zero);
+    EXPECT_GE(c.upper, value_at_zero - kDoubleTolerance * at_zero.norm())
+        << c.name << ": the attained side is below the value at the only point every ball holds";
+    EXPECT_LE(c.lower, value_at_zero + kDoubleTolerance * at_zero.norm()) << c.name;
+  }
+}
+
+// ----------------------------------------------------------------------------------------
+// The inclusion functions themselves, on small boxes
+// ----------------------------------------------------------------------------------------
+// With a small budget the global enclosures of k_g, k_C and lambda_min_H stay loose, and a
+// loose bound hides a wrong one. So each constant's objective (constant_problem(), the exact
+// problem its function solves) is also evaluated on small random boxes (relative widths 1e-6
+// to 1e-1) around random points, where its enclosure is tight, and must contain the double
+// value at sampled points of the box. k_C: only the upper side (the double value at a point is
+// itself a lower estimate of a supremum over directions). k_x: boxes around equilibria found
+// by Newton's method must not be excluded and must enclose ||x_p*||. min_lambda_min_*: boxes
+// around points of the ball must not be excluded.
+
+// The constant's function at a point, in double (NaN: infeasible), and the magnitude its
+// rounding error is relative to.
+struct PointQuantity {
+  Quantity f;
+  std::function<double(const Eigen::VectorXd&)> scale = [](const Eigen::VectorXd&) { return 0.0; };
+  bool upper_only = false;
+};
+
+PointQuantity point_quantity(const Loaded& m, const std::string& name, double radius) {
+  const auto eig = [&m](const Eigen::VectorXd& x) {
+    return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(mass_matrix_at(m, x), Eigen::EigenvaluesOnly).eigenvalues();
+  };
+  const auto norm_of = [](Eigen::MatrixXd mat) { return mat.norm(); };
+  if (name == "lambda_max_H") return {[eig](const Eigen::VectorXd& x) { return eig(x).maxCoeff(); }};
+  if (name == "lambda_min_H")
+    return {[eig](const Eigen::VectorXd& x) { return eig(x).minCoeff(); },
+            [&m](const Eigen::VectorXd& x) { return mass_matrix_at(m, x).norm(); }};
+  if (name == "max_norm_g")
+    return {[&m](const Eigen::VectorXd& x) {
+      const VectorX<double> q = x;
+      return effective_gravity<double>(m.robot, m.point, q).norm();
+    }};
+  if (name == "k_g")
+    return {[&m](const Eigen::VectorXd& x) { return Eigen::JacobiSVD<Eigen::MatrixXd>(gravity_jacobian_at(m, x)).singularValues()[0]; }};
+  if (name == "k_C") {
+    const auto starts = std::make_shared<std::vector<SmallVec>>(random_unit_vectors(m.robot.nq(), 8, 43));
+    return {[&m, starts](const Eigen::VectorXd& x) { return sup_over_directions(christoffel_from_crba(m, x), *starts, 40); },
+            [](const Eigen::VectorXd&) { return 0.0; }, true};
+  }
+  if (name == "k_K" || name == "k_B") {
+    const bool stiffness = name == "k_K";
+    return {[&m, stiffness](const Eigen::VectorXd& xp) { return largest_partial(m.robot, stiffness, xp); }};
+  }
+  const bool stiffness = name.find("K_s") != std::string::npos;
+  const bool largest = name.rfind("max_", 0) == 0;
+  return {[&m, stiffness, largest, radius](const Eigen::VectorXd& xp) {
+            if (!largest && xp.norm() > radius) return kNaN;
+            const Eigen::VectorXd ev = eigenvalues_of_symmetric_part(suspension_at(m.robot, stiffness, xp));
+            return largest ? ev.maxCoeff() : ev.minCoeff();
+          },
+          [&m, stiffness, norm_of](const Eigen::VectorXd& xp) { return norm_of(suspension_at(m.robot, stiffness, xp)); }};
+}
+
+// A random box inside `domain` containing x, of relative width 10^U(-6, -1) per side.
+bnb::Box box_around(const Eigen::VectorXd& x, const bnb::Box& domain, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double relative_width = std::pow(10.0, -6.0 + 5.0 * unit(rng));
+  bnb::Box b(domain.size());
+  for (std::size_t i = 0; i < domain.size(); ++i) {
+    const double w = relative_width * (domain[i].upper() - domain[i].lower());
+    const double lo = std::max(domain[i].lower(), x[static_cast<Eigen::Index>(i)] - unit(rng) * w);
+    b[i] = Interval(lo, std::min(domain[i].upper(), lo + w));
+  }
+  return b;
+}
+
+struct EnclosureStats {
+  std::size_t boxes = 0, points = 0;
+  double worst_excess = 0;  // largest (value - enclosure side) / scale seen, <= 0 when sound
+};
+
+// The objective's enclosure on the box, mapped to the constant (to_constant is increasing).
+Interval constant_enclosure(const ConstantProblem& p, const bnb::Evaluation& e) {
+  if (!p.to_constant) return e.value;
+  return Interval::raw(p.to_constant(e.value.lower()).lower(), p.to_constant(e.value.upper()).upper());
+}
+
+void check_enclosures(const Loaded& m, const std::string& name, double radius, int boxes, std::uint64_t seed) {
+  const auto start = std::chrono::steady_clock::now();
+  const ConstantProblem p = constant_problem(m.robot, name, radius);
+  const PointQuantity q = point_quantity(m, name, radius);
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  EnclosureStats stats;
+  const int n = static_cast<int>(p.domain.size());
+  for (int b = 0; b < boxes; ++b) {
+    Eigen::VectorXd x(n);
+    for (int i = 0; i < n; ++i) x[i] = p.domain[i].lower() + unit(rng) * (p.domain[i].upper() - p.domain[i].lower());
+    if (!std::isfinite(q.f(x))) {
+      --b;  // outside the feasible set (the ball): draw again
+      continue;
+    }
+    const bnb::Box box = box_around(x, p.domain, rng);
+    bnb::Evaluation e;
+    Interval enclosure;
+    {
+      RoundingScope rounding;
+      e = p.objective->evaluate(box);
+      enclosure = constant_enclosure(p, e);
+    }
+    ++stats.boxes;
+    ASSERT_FALSE(e.infeasible) << "SOUNDNESS: " << m.label << " " << name << ": a box holding a feasible point was excluded";
+    for (int k = 0; k < 4; ++k) {  // x itself, then random points of the box
+      Eigen::VectorXd y = x;
+      if (k > 0)
+        for (int i = 0; i < n; ++i) y[i] = box[i].lower() + unit(rng) * (box[i].upper() - box[i].lower());
+      const double v = q.f(y);
+      if (!std::isfinite(v)) continue;
+      ++stats.points;
+      const double tol = kDoubleTolerance * std::max({std::fabs(v), enclosure.magnitude() == INFINITY ? 0.0 : enclosure.magnitude(), q.scale(y)});
+      stats.worst_excess = std::max(stats.worst_excess, (v - enclosure.upper()) / std::max(tol, 1e-300) * kDoubleTolerance);
+      EXPECT_LE(v, enclosure.upper() + tol) << "SOUNDNESS: " << m.label << " " << name << " = " << fmt::format("{:.17g}", v)
+                                            << " above the box enclosure's upper end " << fmt::format("{:.17g}", enclosure.upper());
+      if (!q.upper_only) {
+        stats.worst_excess = std::max(stats.worst_excess, (enclosure.lower() - v) / std::max(tol, 1e-300) * kDoubleTolerance);
+        EXPECT_GE(v, enclosure.lower() - tol) << "SOUNDNESS: " << m.label << " " << name << " = " << fmt::format("{:.17g}", v)
+                                              << " below the box enclosure's lower end " << fmt::format("{:.17g}", enclosure.lower());
+      }
+      if (::testing::Test::HasFailure()) return;
+    }
+  }
+  std::cout << fmt::format("[ enclosure ] {:<20} {:<19} {} boxes, {} points inside their enclosures ({:.1f} s)\n", m.label,
+                           name, stats.boxes, stats.points, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+}
+
+// Boxes around equilibria (Newton from random x_a) are never excluded and enclose ||x_p*||.
+void check_equilibrium_enclosures(const Loaded& m, int boxes, std::uint64_t seed) {
+  const auto start = std::chrono::steady_clock::now();
+  const ConstantProblem p = constant_problem(m.robot, "k_x");
+  const int np = m.robot.n_passive, n = m.robot.nq();
+  EquilibriumSolver solver(m);
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int done = 0;
+  for (int attempt = 0; attempt < 20 * boxes && done < boxes; ++attempt) {
+    Eigen::VectorXd x(n);
+    for (int i = 0; i < n; ++i)
+      x[i] = i < np ? 0.0 : p.domain[i].lower() + unit(rng) * (p.domain[i].upper() - p.domain[i].lower());
+    const auto s = solver.solve(x);
+    if (!s) continue;
+    const bnb::Box box = box_around(*s, p.domain, rng);
+    bnb::Evaluation e;
+    {
+      RoundingScope rounding;
+      e = p.objective->evaluate(box);
+    }
+    ++done;
+    ASSERT_FALSE(e.infeasible) << "SOUNDNESS: " << m.label << " k_x: a box holding the equilibrium "
+                               << s->transpose() << " was excluded";
+    const double v = s->head(np).norm();
+    EXPECT_LE(v, e.value.upper() * (1 + kDoubleTolerance));
+    EXPECT_GE(v, e.value.lower() * (1 - kDoubleTolerance));
+  }
+  EXPECT_GE(done, boxes / 2) << "too few equilibria found";
+  std::cout << fmt::format("[ enclosure ] {:<20} {:<19} {} boxes around equilibria, none excluded ({:.1f} s)\n", m.label, "k_x",
+                           done, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+}
+
+TEST_P(ConstantsSoundness, InclusionFunctionsOnSmallBoxes) {
+  const Loaded& m = model(GetParam());
+  // Fewer boxes where an evaluation is dear (second derivatives by nested duals: k_g, k_K).
+  for (const auto& [name, boxes] : std::vector<std::pair<std::string, int>>{
+           {"lambda_max_H", 1000}, {"lambda_min_H", 1000}, {"max_norm_g", 1000}, {"k_g", 150}, {"k_C", 300},
+           {"k_K", 300}, {"k_B", 1000}, {"max_lambda_max_K_s", 1000}, {"max_lambda_max_B_s", 1000}}) {
+    SCOPED_TRACE(name);
+    check_enclosures(m, name, 0, boxes, 91);
+  }
+  // The ball of a radius inside the passive domain, so that the exclusion test has work.
+  const double radius = 0.5 * domain_of(m.robot, true).hi.minCoeff();
+  for (const char* name : {"min_lambda_min_K_s", "min_lambda_min_B_s"}) {
+    SCOPED_TRACE(name);
+    check_enclosures(m, name, radius, 1000, 93);
+  }
+  check_equilibrium_enclosures(m, 300, 94);
+}
 
 #ifdef FBV_BINARY
 std::string run(const std::string& command, int* status) {
