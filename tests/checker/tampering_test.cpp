@@ -4,6 +4,7 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <unistd.h>
 
 #include "fbv/certify/certificate.hpp"
 #include "fbv/checker/check.hpp"
@@ -23,7 +24,8 @@ class Tampering : public ::testing::Test {
   // One certificate for all tests (computed with a small budget: a valid certificate of
   // whatever verdict), in a private copy of the rover model.
   static void SetUpTestSuite() {
-    dir_ = fs::temp_directory_path() / "fbv_tampering_test";
+    // One folder per process: ctest runs these tests as parallel processes.
+    dir_ = fs::temp_directory_path() / ("fbv_tampering_test_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     for (const char* f : {"model-small-passive.yaml", "robot_controlsim_v3.urdf", "suspension_8legs.yaml", "gains-certified.yaml"})
