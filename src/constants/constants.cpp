@@ -73,6 +73,15 @@ CertifiedConstant from_result(const std::string& name, Sense sense, const bnb::R
   return c;
 }
 
+ConstantProblem problem_over(const RobotModel& robot, const std::string& name, Sense sense, bool passive_only) {
+  ConstantProblem p;
+  p.name = name;
+  p.sense = sense;
+  p.domain = passive_only ? passive_domain(robot) : full_domain(robot);
+  p.coordinates = coordinate_names(robot, passive_only);
+  return p;
+}
+
 CertifiedConstant solve(const ConstantProblem& p, const ConstantsOptions& options) {
   const auto engine = engine_options(options, p.name);
   bnb::Result r = p.sense == Sense::kSupremum ? bnb::maximize(*p.objective, p.domain, engine)

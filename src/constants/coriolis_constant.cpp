@@ -103,12 +103,8 @@ class CoriolisObjective : public bnb::Objective {
 }  // namespace
 
 ConstantProblem detail::coriolis_problem(const RobotModel& robot) {
-  ConstantProblem p;
-  p.name = "k_C";
-  p.sense = Sense::kSupremum;
+  ConstantProblem p = problem_over(robot, "k_C", Sense::kSupremum, false);
   p.objective = std::make_unique<CoriolisObjective>(robot);
-  p.domain = full_domain(robot);
-  p.coordinates = coordinate_names(robot, false);
   return p;
 }
 

@@ -175,12 +175,8 @@ class EquilibriumNormObjective : public bnb::Objective {
 }  // namespace
 
 ConstantProblem detail::equilibrium_problem(const RobotModel& robot) {
-  ConstantProblem p;
-  p.name = "k_x";
-  p.sense = Sense::kSupremum;
+  ConstantProblem p = problem_over(robot, "k_x", Sense::kSupremum, false);
   p.objective = std::make_unique<EquilibriumNormObjective>(robot);
-  p.domain = full_domain(robot);
-  p.coordinates = coordinate_names(robot, false);
   return p;
 }
 

@@ -46,11 +46,7 @@ std::unique_ptr<bnb::Objective> gravity_jacobian_norm(const RobotModel& robot) {
 }  // namespace
 
 ConstantProblem detail::gravity_problem(const RobotModel& robot, const std::string& name) {
-  ConstantProblem p;
-  p.name = name;
-  p.sense = Sense::kSupremum;
-  p.domain = full_domain(robot);
-  p.coordinates = coordinate_names(robot, false);
+  ConstantProblem p = problem_over(robot, name, Sense::kSupremum, false);
   if (name == "max_norm_g") {
     p.objective = squared_norm_of_g(robot);
     p.to_constant = [](double v) { return sqrt(Interval(std::fmax(v, 0.0))); };

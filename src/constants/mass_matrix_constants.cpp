@@ -17,13 +17,9 @@ ConstantProblem detail::mass_matrix_problem(const RobotModel& robot, const std::
     else
       return mass_matrix_of<S>(robot.rigid, x);
   };
-  ConstantProblem p;
-  p.name = name;
-  p.sense = largest ? Sense::kSupremum : Sense::kInfimum;
+  ConstantProblem p = problem_over(robot, name, largest ? Sense::kSupremum : Sense::kInfimum, false);
   p.objective = std::make_unique<MatrixEigenObjective<decltype(h)>>(
       std::move(h), robot.nq(), largest ? EigenQuantity::kLargest : EigenQuantity::kSmallest);
-  p.domain = full_domain(robot);
-  p.coordinates = coordinate_names(robot, false);
   return p;
 }
 

@@ -59,21 +59,16 @@ BoxConstraint outside_ball(double radius) {
 }  // namespace
 
 ConstantProblem detail::suspension_problem(const RobotModel& robot, const std::string& name, double ball_radius) {
-  ConstantProblem p;
-  p.name = name;
-  p.domain = passive_domain(robot);
-  p.coordinates = coordinate_names(robot, true);
+  const bool infimum = name == "min_lambda_min_K_s" || name == "min_lambda_min_B_s";
+  ConstantProblem p = problem_over(robot, name, infimum ? Sense::kInfimum : Sense::kSupremum, true);
   if (name == "k_K" || name == "k_B") {
-    p.sense = Sense::kSupremum;
     p.objective = largest_partial_objective(robot, name == "k_K" ? Matrix::kStiffness : Matrix::kDamping);
     const Interval np(static_cast<double>(robot.n_passive));
     p.to_constant = [np](double v) { return Interval(v) * np; };
   } else if (name == "max_lambda_max_K_s" || name == "max_lambda_max_B_s") {
-    p.sense = Sense::kSupremum;
     p.objective = eigenvalue_objective(robot, name == "max_lambda_max_K_s" ? Matrix::kStiffness : Matrix::kDamping,
                                        EigenQuantity::kLargest);
-  } else if (name == "min_lambda_min_K_s" || name == "min_lambda_min_B_s") {
-    p.sense = Sense::kInfimum;
+  } else if (infimum) {
     p.objective = eigenvalue_objective(robot, name == "min_lambda_min_K_s" ? Matrix::kStiffness : Matrix::kDamping,
                                        EigenQuantity::kSmallest, outside_ball(ball_radius));
   } else {

@@ -109,6 +109,8 @@ bnb::Options engine_options(const ConstantsOptions& options, const std::string& 
 CertifiedConstant from_result(const std::string& name, Sense sense, const bnb::Result& r,
                               const std::vector<std::string>& coordinates);
 std::vector<std::string> coordinate_names(const RobotModel& robot, bool passive_only);
+// A problem named `name` over the full domain, or the passive one, without its objective yet.
+ConstantProblem problem_over(const RobotModel& robot, const std::string& name, Sense sense, bool passive_only);
 // Certifies a problem: maximise or minimise, map the bounds through to_constant (outward).
 CertifiedConstant solve(const ConstantProblem& problem, const ConstantsOptions& options);
 // The problems, by family (each built where its constants are documented, see the top).
