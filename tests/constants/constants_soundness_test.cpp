@@ -52,7 +52,8 @@
 #include "fbv/constants/constants.hpp"
 #include "fbv/core/dual.hpp"
 #include "fbv/dynamics/coriolis.hpp"
-#include "fbv/dynamics/gravity_jacobian.hpp"
+#include "fbv/dynamics/derivatives.hpp"
+#include "fbv/dynamics/gravity.hpp"
 #include "fbv/dynamics/mass_matrix_derivatives.hpp"
 #include "fbv/dynamics/rnea.hpp"
 #include "fbv/dynamics/robot_quantities.hpp"
@@ -352,13 +353,23 @@ Gamma christoffel_from_crba(const Loaded& m, const SmallVec& x) {
   }
 }
 
-// dg/dx by forward differentiation of gravity_vector, in double.
+// dg/dx by forward differentiation of gravity_vector, in double: independent of the closed
+// form that the search uses.
+template <int N>
+Eigen::MatrixXd gravity_jacobian_by_duals(const Loaded& m, const Eigen::VectorXd& x) {
+  DataTpl<Dual<double, N>> data(m.point);
+  const VectorX<Dual<double, N>>& g = gravity_vector(m.point, data, seed_variables<N>(VectorX<double>(x)));
+  Eigen::MatrixXd jacobian(x.size(), x.size());
+  for (int i = 0; i < x.size(); ++i)
+    for (int k = 0; k < x.size(); ++k) jacobian(i, k) = partial_derivative(g[i], k);
+  return jacobian;
+}
+
 Eigen::MatrixXd gravity_jacobian_at(const Loaded& m, const Eigen::VectorXd& x) {
-  const VectorX<double> q = x;
   switch (x.size()) {
-    case 4: return gravity_jacobian<4>(m.point, q);
-    case 6: return gravity_jacobian<6>(m.point, q);
-    default: return gravity_jacobian(m.point, q);
+    case 4: return gravity_jacobian_by_duals<4>(m, x);
+    case 6: return gravity_jacobian_by_duals<6>(m, x);
+    default: return gravity_jacobian_by_duals<Eigen::Dynamic>(m, x);
   }
 }
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cctype>
+#include <cmath>
 #include <functional>
 #include <iostream>
 #include <string>
@@ -52,7 +53,7 @@ Matrices<S> gravity_of(const ModelTpl<M>& model, const VectorX<S>& q, const Vect
 }
 template <class M, class S>
 Matrices<S> gravity_jacobian_of(const ModelTpl<M>& model, const VectorX<S>& q, const VectorX<S>&) {
-  return {gravity_jacobian<kNq>(model, q)};
+  return {gravity_jacobian(model, q)};
 }
 template <class M, class S>
 Matrices<S> coriolis_of(const ModelTpl<M>& model, const VectorX<S>& q, const VectorX<S>& qd) {
@@ -169,7 +170,8 @@ TEST(GravityEnclosure, CompositeMomentsAreTighterThanRnea) {
 }
 
 // Nested interval duals: the Hessian of P_g over a box encloses ∂g/∂q at its points, and
-// differentiating on Dual<Interval> q keeps the values of the plain interval results.
+// differentiating on Dual<Interval> q keeps the values of the plain interval results (∂g/∂q up
+// to rounding: Eigen may order a product's sums differently for the two scalar types).
 TEST(NestedDualEnclosure, SecondDerivativesOnIntervalDuals) {
   using First = Dual<Interval, kNq>;
   using Second = Dual<First, kNq>;
@@ -193,19 +195,25 @@ TEST(NestedDualEnclosure, SecondDerivativesOnIntervalDuals) {
         for (int i = 0; i < kNq; ++i)
           for (int k = 0; k < kNq; ++k) hessian(i, k) = p.gradient()[i].gradient()[k];
         const VectorX<First> first = seed_variables<kNq>(box);
-        const MatrixX<First> jacobian_of_first = gravity_jacobian<kNq>(model, first);
+        const MatrixX<First> jacobian_of_first = gravity_jacobian(model, first);
         const std::vector<MatrixX<First>> dH_of_first = mass_matrix_derivatives<kNq>(model, first);
         for (int i = 0; i < kNq; ++i)
           for (int k = 0; k < kNq; ++k) {
             jacobian_values(i, k) = jacobian_of_first(i, k).value();
             for (int j = 0; j < kNq; ++j) dH_values[k](i, j) = dH_of_first[k](i, j).value();
           }
-        jacobian = gravity_jacobian<kNq>(model, box);
+        jacobian = gravity_jacobian(model, box);
         dH = mass_matrix_derivatives<kNq>(model, box);
       }
       for (int s = 0; s < kSamplesPerBox; ++s)
-        if (!encloses(hessian, gravity_jacobian<kNq>(point_model, q.sample(gen)))) ++failures;
-      if (!contains(jacobian_values, jacobian)) ++failures;
+        if (!encloses(hessian, gravity_jacobian(point_model, q.sample(gen)))) ++failures;
+      for (int i = 0; i < kNq; ++i)
+        for (int k = 0; k < kNq; ++k) {
+          const Interval& v = jacobian_values(i, k);
+          const Interval& plain = jacobian(i, k);
+          const double rounding = 1e-12 * std::fmax(v.magnitude(), 1.0);
+          if (std::fabs(v.lower() - plain.lower()) > rounding || std::fabs(v.upper() - plain.upper()) > rounding) ++failures;
+        }
       for (int k = 0; k < kNq; ++k)
         if (dH_values[k] != dH[k]) ++failures;
     }

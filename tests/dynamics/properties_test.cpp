@@ -104,7 +104,13 @@ TEST(DynamicsProperties, GravityJacobianIsSymmetricAndMatchesFiniteDifferences) 
     DataTpl<double> data(model);
     const Eigen::MatrixXd jacobian = gravity_jacobian(model, q);
     EXPECT_LT(relative_error(jacobian, Eigen::MatrixXd(jacobian.transpose())), kExact);
-    EXPECT_LT(relative_error(gravity_jacobian<kNq>(model, q), jacobian), kExact);
+    // The closed form against forward differentiation of gravity_vector.
+    DataTpl<Dual<double, kNq>> dual_data(model);
+    const VectorX<Dual<double, kNq>>& g = gravity_vector(model, dual_data, seed_variables<kNq>(q));
+    Eigen::MatrixXd by_duals(kNq, kNq);
+    for (int i = 0; i < kNq; ++i)
+      for (int k = 0; k < kNq; ++k) by_duals(i, k) = partial_derivative(g[i], k);
+    EXPECT_LT(relative_error(by_duals, jacobian), kExact);
     const std::vector<Eigen::MatrixXd> fd = finite_differences(
         [&](const Eigen::VectorXd& x) { return Eigen::MatrixXd(gravity_vector(model, data, x)); },
         q);
