@@ -73,7 +73,7 @@ class MatrixEigenObjective : public bnb::Objective {
       cm.slopes[k] = symmetric_part(cm.slopes[k]);
       cm.offsets.push_back(box[k] - Interval(c[k]));
     }
-    const EigenvalueBounds b = symmetric_eigenvalue_bounds(cm);
+    const EigenvalueBounds b = symmetric_eigenvalue_bounds(cm, 30);
     e.value = value_of(b);
     // A proxy for the smear rule (any choice of side is sound).
     for (int k = 0; k < n_; ++k) e.gradient.push_back(Interval(-sensitivity[k], sensitivity[k]));
