@@ -59,10 +59,16 @@ const char* to_string(Verdict v) {
   return "?";
 }
 
+const std::vector<std::string>& constants_the_conditions_use() {
+  static const std::vector<std::string> names{"lambda_max_H", "k_g", "k_K", "k_x", "min_lambda_min_K_s",
+                                              "min_lambda_min_B_s"};
+  return names;
+}
+
 ConditionConstants condition_constants(const ConstantsReport& report) {
   RoundingScope rounding;
   ConditionConstants c;
-  for (const char* name : {"lambda_max_H", "k_g", "k_K", "k_x", "min_lambda_min_K_s", "min_lambda_min_B_s"}) {
+  for (const std::string& name : constants_the_conditions_use()) {
     const CertifiedConstant& k = report.get(name);
     if (!k.valid) {
       c.complete = false;

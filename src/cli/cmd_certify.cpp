@@ -92,7 +92,8 @@ int certify(const CertifyArgs& a) {
   if (robot.n_passive == 0)
     throw InputError({model_path.string()}, "the model has no passive coordinates: conditions (48)-(50) need a suspension");
   const ConstantsReport report =
-      compute_constants(robot, constants_options(a.gap, a.time_limit, a.threads, !a.quiet && !a.json));
+      compute_constants(robot, constants_options(a.gap, a.time_limit, a.threads, !a.quiet && !a.json),
+                        constants_the_conditions_use());
   const ConditionConstants constants = condition_constants(report);
   double alpha;
   bool chosen = false;

@@ -1,5 +1,6 @@
 #include "fbv/constants/constants.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -96,25 +97,32 @@ CertifiedConstant solve(const ConstantProblem& p, const ConstantsOptions& option
 
 }  // namespace detail
 
-ConstantsReport compute_constants(const RobotModel& robot, const ConstantsOptions& options) {
+ConstantsReport compute_constants(const RobotModel& robot, const ConstantsOptions& options,
+                                  const std::vector<std::string>& names) {
   ConstantsReport report;
   report.model = robot.name;
   for (const auto& c : robot.coordinates) report.domain.emplace_back(c.name, c.range);
+  const auto wanted = [&names](const char* name) {
+    return names.empty() || std::find(names.begin(), names.end(), name) != names.end();
+  };
   auto& out = report.constants;
-  out.push_back(lambda_max_H(robot, options));
-  out.push_back(lambda_min_H(robot, options));
-  out.push_back(max_norm_g(robot, options));
-  out.push_back(k_g(robot, options));
-  out.push_back(k_C(robot, options));
+  if (wanted("lambda_max_H")) out.push_back(lambda_max_H(robot, options));
+  if (wanted("lambda_min_H")) out.push_back(lambda_min_H(robot, options));
+  if (wanted("max_norm_g")) out.push_back(max_norm_g(robot, options));
+  if (wanted("k_g")) out.push_back(k_g(robot, options));
+  if (wanted("k_C")) out.push_back(k_C(robot, options));
   if (robot.n_passive > 0) {
-    out.push_back(k_K(robot, options));
-    out.push_back(k_B(robot, options));
-    out.push_back(k_x(robot, options));
-    const Interval k_x_enclosure(out.back().lower, out.back().upper);
-    out.push_back(min_lambda_min_K_s(robot, k_x_enclosure, options));
-    out.push_back(min_lambda_min_B_s(robot, k_x_enclosure, options));
-    out.push_back(max_lambda_max_K_s(robot, options));
-    out.push_back(max_lambda_max_B_s(robot, options));
+    if (wanted("k_K")) out.push_back(k_K(robot, options));
+    if (wanted("k_B")) out.push_back(k_B(robot, options));
+    const bool ball_minima = wanted("min_lambda_min_K_s") || wanted("min_lambda_min_B_s");
+    if (wanted("k_x") || ball_minima) {
+      out.push_back(k_x(robot, options));
+      const Interval k_x_enclosure(out.back().lower, out.back().upper);
+      if (wanted("min_lambda_min_K_s")) out.push_back(min_lambda_min_K_s(robot, k_x_enclosure, options));
+      if (wanted("min_lambda_min_B_s")) out.push_back(min_lambda_min_B_s(robot, k_x_enclosure, options));
+    }
+    if (wanted("max_lambda_max_K_s")) out.push_back(max_lambda_max_K_s(robot, options));
+    if (wanted("max_lambda_max_B_s")) out.push_back(max_lambda_max_B_s(robot, options));
   }
   return report;
 }

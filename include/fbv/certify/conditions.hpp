@@ -37,6 +37,9 @@ struct ConditionConstants {
   std::string missing;
 };
 ConditionConstants condition_constants(const ConstantsReport& report);
+// What (45)-(50) need: `--certify` computes these only (k_C, lambda_min_H, max_norm_g, k_B and
+// the maxima of K_s, B_s enter the region estimate (59)-(60), not the conditions).
+const std::vector<std::string>& constants_the_conditions_use();
 
 struct AlphaRange {
   bool exists = false;      // certainly non-empty

@@ -83,8 +83,10 @@ struct ConstantProblem {
 // by the other constants). Throws std::invalid_argument for an unknown name.
 ConstantProblem constant_problem(const RobotModel& robot, const std::string& name, double ball_radius = 0);
 
-// All constants, in dependency order (k_x before the eigenvalue bounds on ||x_p|| <= k_x).
-ConstantsReport compute_constants(const RobotModel& robot, const ConstantsOptions& options);
+// All constants, in dependency order (k_x before the eigenvalue bounds on ||x_p|| <= k_x), or
+// only those in `names` (plus k_x when a bound over ||x_p|| <= k_x is asked for).
+ConstantsReport compute_constants(const RobotModel& robot, const ConstantsOptions& options,
+                                  const std::vector<std::string>& names = {});
 
 // The individual constants.
 CertifiedConstant lambda_max_H(const RobotModel& robot, const ConstantsOptions& options);
