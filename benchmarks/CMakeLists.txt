@@ -18,3 +18,8 @@ target_link_libraries(bench_constants PRIVATE fbv)
 find_package(NLopt REQUIRED)
 add_executable(bench_sampling sampling_bench.cpp)
 target_link_libraries(bench_sampling PRIVATE fbv NLopt::nlopt)
+
+# Time to certify the conditions' constants versus the arm's dimension (rover base, 2..6 active
+# joints): `bench_scaling models/rover [gap] [limit]` (scripts/scaling-benchmark.sh).
+add_executable(bench_scaling scaling_bench.cpp)
+target_link_libraries(bench_scaling PRIVATE fbv)
