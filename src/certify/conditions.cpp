@@ -25,10 +25,12 @@ Interval smallest_eigenvalue(const IntervalMatrixX& m) {
   return Interval::raw(b.min_lower, b.min_upper);
 }
 
-ConditionResult make(std::string id, std::string statement, const Interval& value, const Interval& threshold) {
+ConditionResult make(std::string id, std::string statement, const Interval& value, const Interval& threshold,
+                     std::vector<std::string> uses) {
   ConditionResult r;
   r.id = std::move(id);
   r.statement = std::move(statement);
+  r.uses = std::move(uses);
   r.value = value;
   r.threshold = threshold;
   r.margin = value - threshold;
@@ -109,36 +111,38 @@ std::vector<ConditionResult> evaluate_conditions(const ConditionConstants& c, co
   const Interval lam = c.lambda_max_H;
   const Interval kp = smallest_eigenvalue(g.K_P), ki = smallest_eigenvalue(g.K_I), kd = smallest_eigenvalue(g.K_D);
 
-  ConditionResult c45 = make("45", "K_P, K_I, K_D positive definite (lambda_min > 0)", min(min(kp, ki), kd), Interval(0.0));
+  ConditionResult c45 = make("45", "K_P, K_I, K_D positive definite (lambda_min > 0)", min(min(kp, ki), kd), Interval(0.0), {});
   c45.advice = "every gain matrix must be symmetric positive definite, K_I included";
   out.push_back(c45);
 
   const IntervalMatrixX reduced = g.K_P - g.K_I / alpha;
   ConditionResult c46 = make("46", "lambda_min(K_P - K_I/alpha) > alpha^2 lambda_max(H) + k_g", smallest_eigenvalue(reduced),
-                             sqr(alpha) * lam + c.k_g);
+                             sqr(alpha) * lam + c.k_g, {"lambda_max_H", "k_g"});
   c46.advice = fmt::format("raise lambda_min(K_P - K_I/alpha) above {:.6g} (for K_P = p*I, K_I = i*I: p > {:.6g} + i/alpha)",
                            c46.threshold.upper(), c46.threshold.upper());
   out.push_back(c46);
 
   ConditionResult printed = make("46-printed", "lambda_min(K_P) > alpha^2 lambda_max(H) + lambda_min(K_I)/alpha + k_g "
                                                "(as printed; valid only for K_I a multiple of I)",
-                                 kp, sqr(alpha) * lam + ki / alpha + c.k_g);
+                                 kp, sqr(alpha) * lam + ki / alpha + c.k_g, {"lambda_max_H", "k_g"});
   printed.decides = false;
   out.push_back(printed);
 
-  ConditionResult c47 = make("47", "lambda_min(K_D) > alpha lambda_max(H)", kd, alpha * lam);
+  ConditionResult c47 = make("47", "lambda_min(K_D) > alpha lambda_max(H)", kd, alpha * lam, {"lambda_max_H"});
   c47.advice = fmt::format("raise lambda_min(K_D) above {:.6g}", c47.threshold.upper());
   out.push_back(c47);
 
   const Interval k = c.k_g + c.k_K * c.k_x;
+  const std::vector<std::string> suspension_uses = {"min_lambda_min_K_s", "lambda_max_H", "k_g", "k_K", "k_x"};
   ConditionResult c48 = make("48", "min_{||x_p||<=k_x} lambda_min(K_s) > alpha^2 lambda_max(H) + k_g + k_K k_x", c.K_min,
-                             sqr(alpha) * lam + k);
+                             sqr(alpha) * lam + k, suspension_uses);
   c48.advice = "a property of the suspension and alpha: lower alpha, or shrink the passive domain (smaller k_K, k_x)";
   out.push_back(c48);
 
   const Interval d = positive_part(c.K_min - k);
   ConditionResult c49 = make("49", "min lambda_min(B_s) > alpha lambda_max(H) + (k_K k_x)^2 / (4 alpha (K - k))", c.B_min,
-                             alpha * lam + sqr(c.k_K * c.k_x) / (Interval(4.0) * alpha * d));
+                             alpha * lam + sqr(c.k_K * c.k_x) / (Interval(4.0) * alpha * d), suspension_uses);
+  c49.uses.push_back("min_lambda_min_B_s");
   c49.advice = "a property of the suspension and alpha: choose alpha inside (50), or shrink the passive domain";
   out.push_back(c49);
 
@@ -146,6 +150,7 @@ std::vector<ConditionResult> evaluate_conditions(const ConditionConstants& c, co
   ConditionResult c50;
   c50.id = "50";
   c50.statement = "alpha inside the range (50)";
+  c50.uses = c49.uses;
   c50.value = alpha;
   c50.threshold = hull(range.lower, range.upper);
   c50.margin = min(alpha - range.lower, range.upper - alpha);

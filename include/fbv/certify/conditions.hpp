@@ -25,6 +25,7 @@ struct ConditionResult {
   Truth truth = Truth::kUndecided;
   bool decides = true;      // false: reported for comparison only (the printed form of (46))
   std::string advice;       // what to change when it does not hold
+  std::vector<std::string> uses;  // the constants it depends on: what to tighten when undecided
 };
 
 // Enclosures of the constants the conditions use, with the sides that are provable: the

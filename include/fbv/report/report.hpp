@@ -1,0 +1,141 @@
+// Reports of a certification (`fbverify --certify ... --report FILE`, `fbverify report RESULT.json`):
+// Markdown, one self-contained HTML file, and JUnit XML for CI. Every report is rendered from the
+// result JSON that `--certify --json-out` writes, so a saved result can be rendered later. The
+// Markdown and HTML reports are one Document (sections in a fixed order: verdict, conditions,
+// constants, lint, figures, domain, assumptions, inputs) written out twice; text from input files
+// is escaped by the writers, never by the Document.
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "fbv/certify/conditions.hpp"
+
+namespace fbv::report {
+
+// An enclosure read back from JSON, where infinities are written as null.
+struct Bounds {
+  double lower = 0, upper = 0;
+};
+
+struct ConditionRow {
+  std::string id, statement, advice;
+  Truth truth = Truth::kUndecided;
+  bool decides = true;
+  Bounds value, threshold, margin;
+  std::vector<std::string> uses;  // the constants it depends on
+};
+
+struct ConstantRow {
+  std::string name, sense, status, note;  // status: gap_reached, budget_exhausted, not_proven
+  Bounds enclosure;
+  std::vector<std::pair<std::string, double>> witness;
+  double relative_gap() const;
+};
+
+struct LintRow {
+  std::string file, severity, message;
+  int line = 0;
+  std::string text() const;  // file:line: severity: message
+};
+
+// The result of one certification, as `--certify --json` prints it. Keys added after the first
+// release (tool_version, model, files, hashes, search, assumptions, uses) are optional, so older
+// results still render.
+struct Result {
+  Verdict verdict = Verdict::kInconclusive;
+  double alpha = 0;
+  bool alpha_chosen = false;
+  std::string tool_version, model, model_file, gains_file;
+  std::vector<std::pair<std::string, std::string>> sha256;  // input file -> hash
+  double relative_gap = 0, time_limit_seconds = 0;           // 0: unknown
+  std::vector<ConditionRow> conditions;
+  std::vector<ConstantRow> constants;
+  std::vector<std::pair<std::string, Bounds>> domain;
+  std::vector<LintRow> lint;
+  std::vector<std::string> assumptions;
+};
+
+// `source` names the JSON in error messages. Throws InputError when a required key is missing or
+// has the wrong type.
+Result result_from_json(const nlohmann::json& j, const std::string& source);
+Result read_result(const std::filesystem::path& file);
+
+// What every certificate rests on besides the constants: the transcendental functions, the
+// symmetric part in quadratic forms, the declared domain. Written into the result JSON.
+std::vector<std::string> certification_assumptions();
+
+// One sentence a controls engineer reads first: certified; not certified (a sufficient condition
+// is violated for sure, which does not prove instability); or inconclusive, and which bound to
+// tighten.
+std::string verdict_sentence(const Result& r);
+// For undecided conditions using these constants: which to tighten (loosest first), and how.
+std::string what_to_tighten(const Result& r, const std::vector<std::string>& uses);
+// What to do about one condition: nothing when it holds, its advice when violated, what to
+// tighten and then its advice when undecided.
+std::string advice_for(const Result& r, const ConditionRow& c);
+
+// The margin relative to the larger finite one of |value| and |threshold| (conservative sides);
+// clamped to [-1, 1]. For an undecided condition, both ends of its margin enclosure.
+Bounds relative_margin(const ConditionRow& c);
+
+// A figure to inline: `svg` is one complete <svg> element produced by fbverify itself (it is
+// inlined as markup, not escaped); `title` is escaped.
+struct Figure {
+  std::string title, svg;
+};
+// The built-in figure: a bar per deciding condition of its relative margin, green / red / grey for
+// holds / violated / undecided.
+Figure margin_chart(const Result& r);
+
+struct Table {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  std::vector<std::string> row_tone;  // per row: holds, violated, undecided, info or "" (HTML colours)
+  void add(std::vector<std::string> cells, std::string tone = "") {
+    rows.push_back(std::move(cells));
+    row_tone.push_back(std::move(tone));
+  }
+};
+struct Section {
+  explicit Section(std::string title = "") : title(std::move(title)) {}
+  std::string title;
+  std::vector<std::string> paragraphs;
+  Table table;                   // empty header: none
+  std::vector<std::string> items;  // a bullet list
+  std::vector<Figure> figures;
+};
+struct Document {
+  std::string title, verdict_tone, verdict;
+  std::vector<Section> sections;
+};
+// The report's content; `figures` follow the built-in margin chart.
+Document report_document(const Result& r, const std::vector<Figure>& figures = {});
+
+// Markdown cannot inline SVG portably (GitHub strips it): figure i (from 1) is linked as
+// `<figure_stem>-figure-<i>.svg`, which write_report writes beside the report.
+std::string markdown_report(const Document& d, const std::string& figure_stem);
+std::string figure_file_name(const std::string& figure_stem, int i);
+// One file: inline CSS and SVG, no scripts, no URL.
+std::string html_report(const Document& d);
+// One <testcase> per condition; see junit_report.cpp for how undecided and informational
+// conditions are reported.
+std::string junit_report(const Result& r);
+
+enum class Format { kMarkdown, kHtml, kJunit };
+// By extension: .md, .html/.htm, .xml; anything else is an InputError.
+Format format_of(const std::filesystem::path& file);
+void write_report(const std::filesystem::path& file, const Result& r, const std::vector<Figure>& figures = {});
+
+// Shared by the writers.
+std::string escape_xml(std::string_view text);  // also HTML; drops characters XML 1.0 forbids
+std::string format_number(double x);            // 6 significant digits, -inf / +inf
+std::string format_percent(double fraction);     // 3 significant digits
+std::string format_bounds(const Bounds& b);     // one number when both sides print alike
+std::string truth_label(const ConditionRow& c);  // holds / violated / undecided, "(info)" if not deciding
+
+}  // namespace fbv::report

@@ -1,0 +1,152 @@
+// Reading a certification result back from its JSON, and writing reports to files.
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "fbv/bnb/maximize.hpp"
+#include "fbv/core/interval.hpp"
+#include "fbv/io/input_error.hpp"
+#include "fbv/report/report.hpp"
+
+namespace fbv::report {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// JSON writes infinities (and NaN) as null: an unbounded side.
+double side(const nlohmann::json& x, double if_null) { return x.is_null() ? if_null : x.get<double>(); }
+
+Bounds bounds(const nlohmann::json& j) {
+  if (!j.is_array() || j.size() != 2) throw std::invalid_argument("an enclosure is not a [lower, upper] pair");
+  return {side(j[0], -kInf), side(j[1], kInf)};
+}
+
+template <typename Enum, std::size_t N>
+Enum parse_enum(const std::string& text, const Enum (&values)[N], const char* what) {
+  for (Enum v : values)
+    if (text == to_string(v)) return v;
+  throw std::invalid_argument(std::string("unknown ") + what + " '" + text + "'");
+}
+
+std::string text_or_empty(const nlohmann::json& j, const char* key) { return j.contains(key) ? j[key].get<std::string>() : ""; }
+
+Result parse(const nlohmann::json& j) {
+  Result r;
+  r.verdict = parse_enum(j.at("verdict").get<std::string>(),
+                         {Verdict::kCertified, Verdict::kNotCertified, Verdict::kInconclusive}, "verdict");
+  r.alpha = j.at("alpha").get<double>();
+  r.alpha_chosen = j.value("alpha_chosen_by_fbverify", false);
+  r.tool_version = text_or_empty(j, "tool_version");
+  r.model = text_or_empty(j, "model");
+  r.model_file = text_or_empty(j, "model_file");
+  r.gains_file = text_or_empty(j, "gains_file");
+  if (j.contains("inputs"))
+    for (const auto& [file, hash] : j["inputs"].at("sha256").items()) r.sha256.emplace_back(file, hash.get<std::string>());
+  if (j.contains("search")) {
+    r.relative_gap = j["search"].value("relative_gap", 0.0);
+    r.time_limit_seconds = j["search"].value("time_limit_seconds", 0.0);
+  }
+  for (const auto& c : j.at("conditions")) {
+    ConditionRow row;
+    row.id = c.at("id").get<std::string>();
+    row.statement = c.at("statement").get<std::string>();
+    row.truth = parse_enum(c.at("truth").get<std::string>(), {Truth::kHolds, Truth::kViolated, Truth::kUndecided}, "truth");
+    row.decides = c.value("decides", true);
+    row.value = bounds(c.at("value"));
+    row.threshold = bounds(c.at("threshold"));
+    row.margin = bounds(c.at("margin"));
+    row.advice = text_or_empty(c, "advice");
+    if (c.contains("uses")) row.uses = c["uses"].get<std::vector<std::string>>();
+    r.conditions.push_back(std::move(row));
+  }
+  if (j.contains("constants"))
+    for (const auto& [name, k] : j["constants"].items()) {
+      ConstantRow row;
+      row.name = name;
+      row.sense = text_or_empty(k, "sense");
+      row.status = text_or_empty(k, "status");
+      row.note = text_or_empty(k, "note");
+      row.enclosure = {side(k.at("lower"), -kInf), side(k.at("upper"), kInf)};
+      if (k.contains("witness"))
+        for (const auto& [coordinate, v] : k["witness"].items()) row.witness.emplace_back(coordinate, v.get<double>());
+      r.constants.push_back(std::move(row));
+    }
+  if (j.contains("domain"))
+    for (const auto& [coordinate, range] : j["domain"].items()) r.domain.emplace_back(coordinate, bounds(range));
+  if (j.contains("lint"))
+    for (const auto& l : j["lint"])
+      r.lint.push_back({text_or_empty(l, "file"), text_or_empty(l, "severity"), text_or_empty(l, "message"), l.value("line", 0)});
+  if (j.contains("assumptions")) r.assumptions = j["assumptions"].get<std::vector<std::string>>();
+  return r;
+}
+
+void write_text(const std::filesystem::path& file, const std::string& text) {
+  std::ofstream out(file, std::ios::binary);
+  out << text;
+  if (!out) throw InputError({file.string()}, "cannot write the report here: check that the folder exists and is writable");
+}
+
+}  // namespace
+
+std::string LintRow::text() const { return file + ":" + std::to_string(line) + ": " + severity + ": " + message; }
+
+double ConstantRow::relative_gap() const {
+  if (std::isinf(enclosure.lower) || std::isinf(enclosure.upper)) return kInf;  // bnb::relative_gap would say 0
+  return bnb::relative_gap(enclosure.lower, enclosure.upper);
+}
+
+Result result_from_json(const nlohmann::json& j, const std::string& source) {
+  try {
+    return parse(j);
+  } catch (const std::exception& e) {  // nlohmann's type and key errors, and ours
+    throw InputError({source}, std::string("not an fbverify certification result (") + e.what() +
+                                   "): write one with `fbverify --certify GAINS --json-out FILE`");
+  }
+}
+
+Result read_result(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError({file.string()}, "cannot read this file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  const nlohmann::json j = nlohmann::json::parse(text.str(), nullptr, false);
+  if (j.is_discarded()) throw InputError({file.string()}, "malformed JSON: expected the output of `fbverify --certify --json`");
+  return result_from_json(j, file.string());
+}
+
+std::vector<std::string> certification_assumptions() {
+  return {kTranscendentalAssumption,
+          "Quadratic forms use the symmetric part (M + M^T)/2 of the suspension matrices K_s and B_s: the eigenvalue "
+          "constants of K_s and B_s are those of their symmetric parts.",
+          "The certificate holds on the declared domain only: every constant is a supremum or infimum over the declared "
+          "domain D, and nothing is claimed for states outside it."};
+}
+
+Format format_of(const std::filesystem::path& file) {
+  const std::string ext = file.extension().string();
+  if (ext == ".md") return Format::kMarkdown;
+  if (ext == ".html" || ext == ".htm") return Format::kHtml;
+  if (ext == ".xml") return Format::kJunit;
+  throw InputError({file.string()}, "unknown report format '" + ext +
+                                        "': name the file .md (Markdown), .html (one self-contained page) or .xml (JUnit)");
+}
+
+void write_report(const std::filesystem::path& file, const Result& r, const std::vector<Figure>& figures) {
+  switch (format_of(file)) {
+    case Format::kJunit: write_text(file, junit_report(r)); return;
+    case Format::kHtml: write_text(file, html_report(report_document(r, figures))); return;
+    case Format::kMarkdown: {
+      const Document d = report_document(r, figures);
+      const std::string stem = file.stem().string();
+      write_text(file, markdown_report(d, stem));
+      int i = 0;
+      for (const auto& s : d.sections)
+        for (const auto& f : s.figures)
+          write_text(file.parent_path() / figure_file_name(stem, ++i), f.svg + "\n");
+      return;
+    }
+  }
+}
+
+}  // namespace fbv::report
