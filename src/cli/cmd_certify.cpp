@@ -11,12 +11,14 @@
 #include "fbv/exit_codes.hpp"
 #include "fbv/io/constants_json.hpp"
 #include "fbv/io/input_error.hpp"
+#include "fbv/report/report.hpp"
+#include "fbv/version.hpp"
 
 namespace fbv::cli {
 namespace {
 
 struct CertifyArgs {
-  std::string gains, model, json_out, cert;
+  std::string gains, model, json_out, cert, report, junit;
   double gap = 1e-3, time_limit = 30;
   int threads = 0;
   bool json = false, quiet = false;
@@ -25,9 +27,17 @@ struct CertifyArgs {
 nlohmann::json interval_json(const Interval& x) { return nlohmann::json::array({x.lower(), x.upper()}); }
 
 nlohmann::json result_json(Verdict verdict, double alpha, bool alpha_chosen, const std::vector<ConditionResult>& conditions,
-                           const ConstantsReport& report, const Gains& gains) {
+                           const ConstantsReport& report, const Gains& gains, const RobotModel& robot, const CertifyArgs& a) {
   nlohmann::json j;
   j["verdict"] = to_string(verdict);
+  j["tool_version"] = kVersion;
+  j["model"] = robot.name;
+  j["model_file"] = robot.model_file.string();
+  j["gains_file"] = gains.file.string();
+  for (const auto& f : robot.input_files) j["inputs"]["sha256"][f.string()] = sha256_of_file(f);
+  j["inputs"]["sha256"][gains.file.string()] = sha256_of_file(gains.file);
+  j["search"] = {{"relative_gap", a.gap}, {"time_limit_seconds", a.time_limit}};
+  j["assumptions"] = report::certification_assumptions();
   j["alpha"] = alpha;
   j["alpha_chosen_by_fbverify"] = alpha_chosen;
   j["conditions"] = nlohmann::json::array();
@@ -42,6 +52,7 @@ nlohmann::json result_json(Verdict verdict, double alpha, bool alpha_chosen, con
     c["threshold"] = interval_json(r.threshold);
     c["margin"] = interval_json(r.margin);
     if (r.truth != Truth::kHolds && !r.advice.empty()) c["advice"] = r.advice;
+    c["uses"] = r.uses;
     j["conditions"].push_back(c);
   }
   j["constants"] = constants_to_json(report)["constants"];
@@ -79,7 +90,16 @@ void print_screen(Verdict verdict, double alpha, bool chosen, const std::vector<
   std::cout << "\nValues are the conservative sides of certified enclosures (margin > 0 proves the condition).\n";
 }
 
+// The report files' formats are checked before the search, not after it.
+void check_report_names(const CertifyArgs& a) {
+  if (!a.report.empty() && report::format_of(a.report) == report::Format::kJunit)
+    throw InputError({a.report}, "--report writes .md or .html; use --junit for JUnit XML");
+  if (!a.junit.empty() && report::format_of(a.junit) != report::Format::kJunit)
+    throw InputError({a.junit}, "--junit writes JUnit XML: name the file .xml");
+}
+
 int certify(const CertifyArgs& a) {
+  check_report_names(a);
   std::filesystem::path model_path = a.model;
   if (model_path.empty()) {
     const auto from_gains = model_path_of_gains(a.gains);
@@ -105,8 +125,10 @@ int certify(const CertifyArgs& a) {
   const Interval alpha_enclosure = gains.alpha ? *gains.alpha : Interval(alpha);
   const auto conditions = evaluate_conditions(constants, gains, alpha_enclosure);
   const Verdict verdict = verdict_of(conditions);
-  const nlohmann::json j = result_json(verdict, alpha, chosen, conditions, report, gains);
+  const nlohmann::json j = result_json(verdict, alpha, chosen, conditions, report, gains, robot, a);
   if (!a.json_out.empty()) std::ofstream(a.json_out) << j.dump(2) << "\n";
+  for (const auto& file : {a.report, a.junit})
+    if (!file.empty()) report::write_report(file, report::result_from_json(j, "the result"));
   if (!a.cert.empty())
     std::ofstream(a.cert) << make_certificate({robot, gains, report, alpha_enclosure, chosen, conditions, verdict}, a.cert).dump(1)
                           << "\n";
@@ -131,6 +153,8 @@ void add_certify_options(CLI::App* cmd) {
   cmd->add_option("--threads", g_args.threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--json-out", g_args.json_out, "also write the JSON result to this file");
   cmd->add_option("--cert", g_args.cert, "write a certificate that `fbverify check` replays");
+  cmd->add_option("--report", g_args.report, "write a report: FILE.md (Markdown) or FILE.html (one self-contained page)");
+  cmd->add_option("--junit", g_args.junit, "write the conditions as JUnit XML test cases (FILE.xml) for CI");
   cmd->add_flag("--json", g_args.json, "JSON output");
   cmd->add_flag("--quiet", g_args.quiet, "no progress line");
 }

@@ -17,6 +17,7 @@ void register_commands(CLI::App& app) {
   register_constants(app, g_runner);
   register_certify(app, g_runner);
   register_check(app, g_runner);
+  register_report(app, g_runner);
 }
 
 int run_selected(CLI::App& app) {

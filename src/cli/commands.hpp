@@ -27,5 +27,6 @@ void register_eval(CLI::App& app, CommandRunner& runner);
 void register_constants(CLI::App& app, CommandRunner& runner);
 void register_certify(CLI::App& app, CommandRunner& runner);
 void register_check(CLI::App& app, CommandRunner& runner);
+void register_report(CLI::App& app, CommandRunner& runner);
 
 }  // namespace fbv::cli
