@@ -1,4 +1,6 @@
-// fbverify check CERT: replays a certificate (see fbv/checker/check.hpp for what it covers).
+// fbverify check CERT...: replays certificates (see fbv/checker/check.hpp for what it covers).
+// Several certificates (`fbverify check proofs/*.cert.json`) are one CI gate: every one is
+// replayed, and the command fails if any does.
 #include <iostream>
 
 #include "cli/commands.hpp"
@@ -8,18 +10,23 @@
 namespace fbv::cli {
 
 void register_check(CLI::App& app, CommandRunner& runner) {
-  auto* cmd = app.add_subcommand("check", "replay a certificate without search");
-  static std::string certificate;
-  cmd->add_option("certificate", certificate, "certificate file (JSON)")->required();
+  auto* cmd = app.add_subcommand("check", "replay certificates without search");
+  static std::vector<std::string> certificates;
+  cmd->add_option("certificates", certificates, "certificate files (JSON)")->required();
   cmd->callback([&runner] {
     runner = [] {
       return guarded([] {
-        const CheckReport r = check_certificate(certificate);
-        for (const auto& s : r.passed) std::cout << "ok      " << s << "\n";
-        for (const auto& s : r.failed) std::cout << "FAILED  " << s << "\n";
-        for (const auto& s : r.not_checked) std::cout << "note    " << s << "\n";
-        std::cout << (r.ok() ? "check: passed\n" : "check: FAILED\n");
-        return r.ok() ? exit_code::kSuccess : exit_code::kNotCertified;
+        bool all_ok = true;
+        for (const auto& certificate : certificates) {
+          if (certificates.size() > 1) std::cout << "== " << certificate << "\n";
+          const CheckReport r = check_certificate(certificate);
+          for (const auto& s : r.passed) std::cout << "ok      " << s << "\n";
+          for (const auto& s : r.failed) std::cout << "FAILED  " << s << "\n";
+          for (const auto& s : r.not_checked) std::cout << "note    " << s << "\n";
+          std::cout << (r.ok() ? "check: passed\n" : "check: FAILED\n");
+          all_ok = all_ok && r.ok();
+        }
+        return all_ok ? exit_code::kSuccess : exit_code::kNotCertified;
       });
     };
   });
