@@ -1,5 +1,6 @@
 // The report as GitHub-flavoured Markdown; figures are linked SVG files beside it.
 #include <string_view>
+#include <vector>
 
 #include "fbv/report/report.hpp"
 
@@ -24,7 +25,7 @@ std::string escape_markdown(std::string_view text) {
 std::string table_row(const std::vector<std::string>& cells) {
   std::string s = "|";
   for (const auto& c : cells) s += " " + escape_markdown(c) + " |";
-  return s + "\n";
+  return s;
 }
 
 }  // namespace
@@ -34,25 +35,29 @@ std::string figure_file_name(const std::string& figure_stem, int i) {
 }
 
 std::string markdown_report(const Document& d, const std::string& figure_stem) {
-  std::string md = "# " + escape_markdown(d.title) + "\n\n> **" + escape_markdown(d.verdict) + "**\n";
+  // Blocks (heading, paragraph, table, list, image) are separated by one blank line.
+  std::vector<std::string> blocks{"# " + escape_markdown(d.title), "> **" + escape_markdown(d.verdict) + "**"};
   int figure = 0;
   for (const auto& s : d.sections) {
-    md += "\n## " + escape_markdown(s.title) + "\n\n";
-    for (const auto& p : s.paragraphs) md += escape_markdown(p) + "\n\n";
+    blocks.push_back("## " + escape_markdown(s.title));
+    for (const auto& p : s.paragraphs) blocks.push_back(escape_markdown(p));
     if (!s.table.header.empty()) {
-      md += table_row(s.table.header) + "|";
-      for (std::size_t i = 0; i < s.table.header.size(); ++i) md += "---|";
-      md += "\n";
-      for (const auto& row : s.table.rows) md += table_row(row);
-      md += "\n";
+      std::string table = table_row(s.table.header) + "\n|";
+      for (std::size_t i = 0; i < s.table.header.size(); ++i) table += "---|";
+      for (const auto& row : s.table.rows) table += "\n" + table_row(row);
+      blocks.push_back(table);
     }
-    for (const auto& item : s.items) md += "- " + escape_markdown(item) + "\n";
-    if (!s.items.empty()) md += "\n";
+    if (!s.items.empty()) {
+      std::string list;
+      for (const auto& item : s.items) list += (list.empty() ? "- " : "\n- ") + escape_markdown(item);
+      blocks.push_back(list);
+    }
     for (const auto& f : s.figures)
-      md += "![" + escape_markdown(f.title) + "](" + figure_file_name(figure_stem, ++figure) + ")\n\n";
+      blocks.push_back("![" + escape_markdown(f.title) + "](" + figure_file_name(figure_stem, ++figure) + ")");
   }
-  while (md.ends_with("\n\n")) md.pop_back();
-  return md;
+  std::string md;
+  for (const auto& b : blocks) md += (md.empty() ? "" : "\n\n") + b;
+  return md + "\n";
 }
 
 }  // namespace fbv::report

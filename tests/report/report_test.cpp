@@ -11,6 +11,7 @@
 #include <limits>
 #include <random>
 #include <regex>
+#include <sstream>
 
 #include "fbv/io/input_error.hpp"
 #include "fbv/report/report.hpp"
@@ -140,6 +141,26 @@ TEST(Report, EveryConditionHasARowWithItsVerdict) {
     if (c.decides && c.truth == Truth::kViolated) EXPECT_NE(tr.find("raise K_" + c.id), std::string::npos) << tr;
     if (c.decides && c.truth == Truth::kUndecided) EXPECT_NE(tr.find("tighten k_g"), std::string::npos) << tr;
   }
+  // Every Markdown table (a block of | lines): a header, its rule, rows with as many cells
+  // (unescaped |) as the header.
+  const auto cells = [](const std::string& line) {
+    int bars = 0;
+    for (std::size_t i = 0; i < line.size(); ++i) bars += line[i] == '|' && (i == 0 || line[i - 1] != '\\');
+    return bars - 1;
+  };
+  int tables = 0;
+  for (std::size_t at = md.find("\n\n|"); at != std::string::npos; at = md.find("\n\n|", at + 1), ++tables) {
+    std::istringstream block(md.substr(at + 2, md.find("\n\n", at + 2) - at - 2));
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(block, line);) lines.push_back(line);
+    ASSERT_GE(lines.size(), 2u);
+    std::string rule = "|";
+    for (int i = 0; i < cells(lines[0]); ++i) rule += "---|";
+    EXPECT_EQ(lines[1], rule);
+    for (const auto& line : lines) EXPECT_EQ(cells(line), cells(lines[0])) << line;
+  }
+  EXPECT_EQ(tables, 4);  // conditions, constants, domain, inputs
+
   // The sections, in the order a reader needs them.
   std::size_t last = 0;
   for (const char* title : {"Conditions", "Constants", "Lint findings", "Figures", "Domain", "Assumptions", "Inputs"}) {
