@@ -57,20 +57,20 @@ std::string what_to_tighten(const Result& r, const std::vector<std::string>& use
     else if (k.relative_gap() > 0.0)
       loose.push_back(&k);
   }
-  if (!unproven.empty())
-    return unproven.front()->name + " is not proven (see its note under Constants): fix that before any bound can decide";
-  if (loose.empty()) return "the constants are tight: the margin straddles 0 by rounding only; change the gains or alpha";
-  std::sort(loose.begin(), loose.end(), [](const ConstantRow* a, const ConstantRow* b) {
-    return a->relative_gap() > b->relative_gap();
-  });
+  std::string s;
+  for (const auto* k : unproven) s += (s.empty() ? "" : ", ") + k->name;
+  if (!s.empty()) s += (unproven.size() == 1 ? " is" : " are") + std::string(" not proven (see the note under Constants)");
+  if (loose.empty())
+    return s.empty() ? "the constants are tight: the margin straddles 0 by rounding only; change the gains or alpha" : s;
+  std::sort(loose.begin(), loose.end(), [](const ConstantRow* a, const ConstantRow* b) { return a->relative_gap() > b->relative_gap(); });
   if (loose.size() > 2) loose.resize(2);
-  std::string s = "tighten ";
+  s += s.empty() ? "tighten " : "; tighten ";
   bool budget = false;
   for (std::size_t i = 0; i < loose.size(); ++i) {
     const ConstantRow& k = *loose[i];
-    s += fmt::format("{}{} (relative gap {}, {})", i ? " and " : "", k.name,
-                     format_percent(k.relative_gap()), k.status);
     budget = budget || k.status == "budget_exhausted";
+    s += fmt::format("{}{} (relative gap {}, {})", i ? " and " : "", k.name, format_percent(k.relative_gap()),
+                     k.status == "budget_exhausted" ? "time budget exhausted" : "gap target reached");
   }
   const std::string this_run = budget ? (r.time_limit_seconds > 0 ? fmt::format(" (this run: {} s)", r.time_limit_seconds) : "")
                                       : (r.relative_gap > 0 ? fmt::format(" (this run: {})", r.relative_gap) : "");

@@ -97,13 +97,15 @@ TEST(Report, VerdictSentenceSaysWhatTheVerdictMeans) {
   // k_g has the largest gap of the constants (46) uses; k_C is looser but (46) does not use it.
   const std::string inconclusive = report::verdict_sentence(result_of({H, U, H, H, H, H}));
   EXPECT_EQ(inconclusive.rfind("Inconclusive: (46) is undecided", 0), 0u) << inconclusive;
-  EXPECT_NE(inconclusive.find("tighten k_g (relative gap 44.4%, budget_exhausted)"), std::string::npos) << inconclusive;
+  EXPECT_NE(inconclusive.find("tighten k_g (relative gap 44.4%, time budget exhausted)"), std::string::npos) << inconclusive;
   EXPECT_EQ(inconclusive.find("k_C"), std::string::npos) << inconclusive;
   EXPECT_NE(inconclusive.find("a larger --time-limit (this run: 1 s)"), std::string::npos) << inconclusive;
 
   nlohmann::json unproven = result_json({H, H, H, U, H, H});
   unproven["constants"]["k_x"]["status"] = "not_proven";
-  EXPECT_NE(report::verdict_sentence(report::result_from_json(unproven, "test")).find("k_x is not proven"), std::string::npos);
+  const std::string unproven_sentence = report::verdict_sentence(report::result_from_json(unproven, "test"));
+  EXPECT_NE(unproven_sentence.find("k_x is not proven"), std::string::npos) << unproven_sentence;
+  EXPECT_NE(unproven_sentence.find("; tighten k_g"), std::string::npos) << unproven_sentence;  // the other bounds still count
 
   // The sentence comes first in both documents, coloured by the verdict in HTML.
   for (const auto& [r, tone] : {std::pair{certified, "holds"}, {result_of({V, H, H, H, H, H}), "violated"},
