@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "fbv/io/input_error.hpp"
+#include "fbv/report/xml_escape.hpp"
 
 namespace fbv::svg {
 namespace {
@@ -28,22 +29,6 @@ std::string tick_label(double v) {
 }
 
 }  // namespace
-
-std::string escape_xml(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 std::vector<double> nice_ticks(Range r, int target) {
   const double span = r.hi - r.lo;

@@ -65,7 +65,6 @@ class Plot {
 
 // Ticks at 1, 2 or 5 times a power of ten, about `target` of them across the range.
 std::vector<double> nice_ticks(Range r, int target = 6);
-std::string escape_xml(const std::string& text);
 
 // The data behind a figure, as CSV with a header row; columns may differ in length (short ones
 // leave empty cells).
