@@ -172,17 +172,35 @@ EigenvalueBounds symmetric_eigenvalue_bounds(const CentredMatrix& m, int tighten
   const auto x = eigenvectors_of(centre);
   if (!x) return only(outer);
   Congruence c = congruence(m.centre, *x);
+  // row_sensitivity(k, i) = sum_j |(X^T S_k X)_ij|: how fast the i-th eigen-direction moves with x_k.
+  Eigen::MatrixXd row_sensitivity = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(m.slopes.size()), n);
   for (std::size_t k = 0; k < m.slopes.size(); ++k) {
     if (m.offsets[k].is_point() && m.offsets[k].lower() == 0.0) continue;
     const Congruence dk = congruence(m.slopes[k], *x);
     for (Eigen::Index i = 0; i < n; ++i)
-      for (Eigen::Index j = 0; j < n; ++j) c.t(i, j) += dk.t(i, j) * m.offsets[k];
+      for (Eigen::Index j = 0; j < n; ++j) {
+        c.t(i, j) += dk.t(i, j) * m.offsets[k];
+        row_sensitivity(static_cast<Eigen::Index>(k), i) += dk.t(i, j).magnitude();
+      }
   }
   const Congruence natural = congruence(m.natural, *x);
   for (Eigen::Index i = 0; i < n; ++i)
     for (Eigen::Index j = 0; j < n; ++j)
       if (const auto both = intersection(c.t(i, j), natural.t(i, j))) c.t(i, j) = *both;
-  return bounds_from_congruence(c, outer, tightening_steps);
+  EigenvalueBounds b = bounds_from_congruence(c, outer, tightening_steps);
+  // Every eigen-direction whose Rayleigh quotient over the box can reach the extreme eigenvalue
+  // counts (eigenvalues may cross inside the box): the fastest of them.
+  b.min_sensitivity.assign(m.slopes.size(), 0.0);
+  b.max_sensitivity.assign(m.slopes.size(), 0.0);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const Interval q = c.t(i, i) / c.g(i, i);
+    for (std::size_t k = 0; k < m.slopes.size(); ++k) {
+      const double r = row_sensitivity(static_cast<Eigen::Index>(k), i);
+      if (q.lower() <= b.min_upper) b.min_sensitivity[k] = std::max(b.min_sensitivity[k], r);
+      if (q.upper() >= b.max_lower) b.max_sensitivity[k] = std::max(b.max_sensitivity[k], r);
+    }
+  }
+  return b;
 }
 
 }  // namespace fbv

@@ -75,8 +75,16 @@ class MatrixEigenObjective : public bnb::Objective {
     }
     const EigenvalueBounds b = symmetric_eigenvalue_bounds(cm, 30);
     e.value = value_of(b);
-    // A proxy for the smear rule (any choice of side is sound).
-    for (int k = 0; k < n_; ++k) e.gradient.push_back(Interval(-sensitivity[k], sensitivity[k]));
+    // The smear rule's gradient (any choice of side is sound): the bounded eigenvalue's
+    // sensitivity when the eigen-bounds computed one, else the largest entry of dM/dx_k.
+    for (int k = 0; k < n_; ++k) {
+      double s = sensitivity[k];
+      if (!b.min_sensitivity.empty())
+        s = quantity_ == EigenQuantity::kSmallest  ? b.min_sensitivity[k]
+            : quantity_ == EigenQuantity::kLargest ? b.max_sensitivity[k]
+                                                   : std::fmax(b.min_sensitivity[k], b.max_sensitivity[k]);
+      e.gradient.push_back(Interval(-s, s));
+    }
     return e;
   }
 

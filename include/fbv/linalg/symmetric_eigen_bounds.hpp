@@ -24,6 +24,12 @@ bool certainly_positive_definite(const IntervalMatrixX& a);
 struct EigenvalueBounds {
   double max_lower, max_upper;
   double min_lower, min_upper;
+  // CentredMatrix only: per coordinate k, how fast the extreme eigenvalue can move with x_k:
+  // the largest sum_j |(X^T S_k X)_ij| over the centre's eigen-directions i whose Rayleigh
+  // quotient over the box reaches the extreme (S_k encloses dM/dx_k). Times the box's width it
+  // says how much of the bound's width x_k causes, for a bisection rule: the largest entry of
+  // dM/dx_k would point at entries the eigenvalue does not see.
+  std::vector<double> min_sensitivity, max_sensitivity;
 };
 
 // `tightening_steps` bisection steps refine each proven bound towards the estimate.
