@@ -99,7 +99,9 @@ AlphaRange alpha_range(const ConditionConstants& c) {
   const Interval root = sqrt(positive_part(disc));
   r.lower = (cc - root) / Interval(2.0);
   r.upper = min(a, (cc + root) / Interval(2.0));
-  r.exists = (c.K_min - k).lower() > 0.0 && disc.lower() > 0.0 && certainly_lt(r.lower, r.upper);
+  r.stiffness_room = c.K_min - k;
+  r.discriminant = disc;
+  r.exists = r.stiffness_room.lower() > 0.0 && disc.lower() > 0.0 && certainly_lt(r.lower, r.upper);
   return r;
 }
 
@@ -175,7 +177,12 @@ Verdict verdict_of(const std::vector<ConditionResult>& conditions) {
   return undecided ? Verdict::kInconclusive : Verdict::kCertified;
 }
 
-std::optional<double> choose_alpha(const ConditionConstants& c, const Gains& g) {
+namespace {
+
+// The point of a grid over (0, a] (a of (51), the ceiling of (50)) that maximises the smallest
+// relative margin of the conditions `counts` selects.
+template <class Counts>
+std::optional<double> best_alpha(const ConditionConstants& c, const Gains& g, Counts counts) {
   double ceiling;
   {
     RoundingScope rounding;
@@ -189,13 +196,28 @@ std::optional<double> choose_alpha(const ConditionConstants& c, const Gains& g) 
     const double alpha = ceiling * s / kSteps;
     double score = kInf;
     for (const auto& r : evaluate_conditions(c, g, Interval(alpha))) {
-      if (!r.decides) continue;
+      if (!counts(r)) continue;
       const double scale = std::fmax(std::fabs(r.threshold.upper()), 1e-300);
       score = std::fmin(score, r.margin.lower() / scale);
     }
     if (score > best_score) best_score = score, best = alpha;
   }
   return best;
+}
+
+}  // namespace
+
+std::optional<double> choose_alpha(const ConditionConstants& c, const Gains& g) {
+  return best_alpha(c, g, [](const ConditionResult& r) { return r.decides; });
+}
+
+std::optional<double> choose_suspension_alpha(const ConditionConstants& c) {
+  Gains unit;  // (48)-(50) do not read the gains; any valid ones will do
+  {
+    RoundingScope rounding;
+    unit.K_P = unit.K_I = unit.K_D = IntervalMatrixX::Identity(1, 1);
+  }
+  return best_alpha(c, unit, [](const ConditionResult& r) { return r.id == "48" || r.id == "49" || r.id == "50"; });
 }
 
 }  // namespace fbv

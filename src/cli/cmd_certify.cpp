@@ -17,9 +17,8 @@ namespace {
 
 struct CertifyArgs {
   std::string gains, model, json_out, cert;
-  double gap = 1e-3, time_limit = 30;
-  int threads = 0;
-  bool json = false, quiet = false;
+  SearchArgs search{.time_limit = 30};
+  bool json = false;
 };
 
 nlohmann::json interval_json(const Interval& x) { return nlohmann::json::array({x.lower(), x.upper()}); }
@@ -92,7 +91,7 @@ int certify(const CertifyArgs& a) {
   if (robot.n_passive == 0)
     throw InputError({model_path.string()}, "the model has no passive coordinates: conditions (48)-(50) need a suspension");
   const ConstantsReport report =
-      compute_constants(robot, constants_options(a.gap, a.time_limit, a.threads, !a.quiet && !a.json));
+      compute_constants(robot, constants_options(a.search, a.json));
   const ConditionConstants constants = condition_constants(report);
   double alpha;
   bool chosen = false;
@@ -126,13 +125,10 @@ CertifyArgs g_args;
 
 void add_certify_options(CLI::App* cmd) {
   cmd->add_option("--model", g_args.model, "model file (default: the gains file's `model:`)");
-  cmd->add_option("--gap", g_args.gap, "target relative gap per constant (default 1e-3)")->check(CLI::PositiveNumber);
-  cmd->add_option("--time-limit", g_args.time_limit, "seconds per constant (default 30; 0: none)")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--threads", g_args.threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  add_search_options(cmd, g_args.search);
   cmd->add_option("--json-out", g_args.json_out, "also write the JSON result to this file");
   cmd->add_option("--cert", g_args.cert, "write a certificate that `fbverify check` replays");
   cmd->add_flag("--json", g_args.json, "JSON output");
-  cmd->add_flag("--quiet", g_args.quiet, "no progress line");
 }
 
 }  // namespace

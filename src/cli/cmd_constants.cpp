@@ -13,10 +13,8 @@ namespace {
 
 struct ConstantsArgs {
   std::string model;
-  double gap = 1e-3;
-  double time_limit = 0;
-  int threads = 0;
-  bool json = false, quiet = false;
+  SearchArgs search;
+  bool json = false;
 };
 
 std::string witness_text(const CertifiedConstant& c) {
@@ -28,7 +26,7 @@ std::string witness_text(const CertifiedConstant& c) {
 int constants(const ConstantsArgs& a) {
   const RobotModel robot = load_robot_model(a.model);
   const ConstantsReport report =
-      compute_constants(robot, constants_options(a.gap, a.time_limit, a.threads, !a.quiet && !a.json));
+      compute_constants(robot, constants_options(a.search, a.json));
   if (a.json) {
     std::cout << constants_to_json(report).dump(2) << "\n";
     return exit_code::kSuccess;
@@ -50,11 +48,8 @@ void register_constants(CLI::App& app, CommandRunner& runner) {
   auto* cmd = app.add_subcommand("constants", "certify every constant of conditions (45)-(50) over the model's domain");
   static ConstantsArgs args;
   cmd->add_option("model", args.model, "model file (YAML)")->required();
-  cmd->add_option("--gap", args.gap, "target relative gap per constant (default 1e-3)")->check(CLI::PositiveNumber);
-  cmd->add_option("--time-limit", args.time_limit, "seconds per constant (default: none)")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--threads", args.threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  add_search_options(cmd, args.search);
   cmd->add_flag("--json", args.json, "JSON output");
-  cmd->add_flag("--quiet", args.quiet, "no progress line");
   cmd->callback([&runner] { runner = [] { return guarded([] { return constants(args); }); }; });
 }
 

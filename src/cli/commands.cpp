@@ -1,5 +1,7 @@
 #include "cli/commands.hpp"
 
+#include <fmt/format.h>
+
 #include <iostream>
 
 #include "fbv/exit_codes.hpp"
@@ -17,6 +19,7 @@ void register_commands(CLI::App& app) {
   register_constants(app, g_runner);
   register_certify(app, g_runner);
   register_check(app, g_runner);
+  register_tune(app, g_runner);
 }
 
 int run_selected(CLI::App& app) {
@@ -27,12 +30,29 @@ int run_selected(CLI::App& app) {
   return g_runner();
 }
 
-ConstantsOptions constants_options(double gap, double time_limit, int threads, bool progress) {
+void add_search_options(CLI::App* cmd, SearchArgs& a) {
+  cmd->add_option("--gap", a.gap, fmt::format("target relative gap per constant (default {:g})", a.gap))
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--time-limit", a.time_limit,
+                  a.time_limit > 0 ? fmt::format("seconds per constant (default {:g}; 0: none)", a.time_limit)
+                                   : std::string("seconds per constant (default: none)"))
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--max-boxes", a.max_boxes,
+                  fmt::format("boxes per constant (default {}); the same budget gives the same constants on any "
+                              "machine, unlike --time-limit",
+                              a.max_boxes))
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--threads", a.threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--quiet", a.quiet, "no progress line");
+}
+
+ConstantsOptions constants_options(const SearchArgs& a, bool json) {
   ConstantsOptions o;
-  o.relative_gap = gap;
-  o.time_limit_seconds = time_limit;
-  o.threads = threads;
-  o.progress = progress;
+  o.relative_gap = a.gap;
+  o.time_limit_seconds = a.time_limit;
+  o.max_boxes = a.max_boxes;
+  o.threads = a.threads;
+  o.progress = !a.quiet && !json;
   return o;
 }
 

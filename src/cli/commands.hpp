@@ -17,8 +17,19 @@ int run_selected(CLI::App& app);
 // Runs a command body, mapping input errors to exit code 3 with a one-line message.
 int guarded(const std::function<int()>& body);
 
-// The search options shared by `constants` and `certify`.
-ConstantsOptions constants_options(double gap, double time_limit, int threads, bool progress);
+// The search options shared by `constants`, `certify` and `tune`: --gap, --time-limit,
+// --max-boxes, --threads, --quiet (the defaults are the values the struct holds when registered).
+struct SearchArgs {
+  double gap = 1e-3;
+  double time_limit = 0;  // seconds per constant; 0: none
+  std::size_t max_boxes = ConstantsOptions{}.max_boxes;  // per constant: a budget that does not
+                                                         // depend on the machine's load
+  int threads = 0;
+  bool quiet = false;
+};
+void add_search_options(CLI::App* cmd, SearchArgs& args);
+// `json`: the command prints JSON, so no progress line either.
+ConstantsOptions constants_options(const SearchArgs& args, bool json);
 
 // One registration per command file.
 void register_selftest(CLI::App& app, CommandRunner& runner);
@@ -27,5 +38,6 @@ void register_eval(CLI::App& app, CommandRunner& runner);
 void register_constants(CLI::App& app, CommandRunner& runner);
 void register_certify(CLI::App& app, CommandRunner& runner);
 void register_check(CLI::App& app, CommandRunner& runner);
+void register_tune(CLI::App& app, CommandRunner& runner);
 
 }  // namespace fbv::cli

@@ -41,6 +41,8 @@ ConditionConstants condition_constants(const ConstantsReport& report);
 struct AlphaRange {
   bool exists = false;      // certainly non-empty
   Interval lower, upper;    // enclosures of the two ends of (50)
+  Interval stiffness_room;  // K - k: (49) and (50) need it > 0
+  Interval discriminant;    // c^2 - 4b: (50) needs it > 0
 };
 // (50): (c - sqrt(c^2 - 4b))/2 < alpha < min(a, (c + sqrt(c^2 - 4b))/2), with
 // a = sqrt((K - k)/lambda), b = (k_K k_x)^2 / (4 lambda (K - k)), c = B / lambda.
@@ -55,5 +57,8 @@ Verdict verdict_of(const std::vector<ConditionResult>& conditions);
 // The alpha to certify with when the gains do not fix one: the point of the proven range (50)
 // that maximises the smallest relative margin of the deciding conditions.
 std::optional<double> choose_alpha(const ConditionConstants& c, const Gains& gains);
+// The same rule before there are gains (fbverify tune): only the conditions that do not depend
+// on them count, (48), (49) and (50), so the alpha leaves the most room to the suspension.
+std::optional<double> choose_suspension_alpha(const ConditionConstants& c);
 
 }  // namespace fbv
