@@ -38,9 +38,9 @@ Figure kd_figure(const TuneFigureData& d, const Tuning& t) {
 Figure kp_figure(const TuneFigureData& d, const Tuning& t) {
   const svg::Grid& g = d.K_P_bound;
   const double chosen = t.bounds.K_P.upper();
-  const double z_min = *std::min_element(g.z.begin(), g.z.end());
+  const auto [z_min, z_max] = std::minmax_element(g.z.begin(), g.z.end());
   // Near alpha -> 0 the bound k_I/alpha grows without limit: contour up to a few times the choice.
-  const std::vector<double> levels = svg::nice_ticks({z_min, 3 * chosen}, 8);
+  const std::vector<double> levels = svg::nice_ticks({*z_min, std::min(*z_max, 3 * chosen)}, 12);
   const std::string title = "Lower bound on lambda_min(K_P) over (alpha, lambda_min(K_I))";
   svg::Plot p(title, "alpha", "lambda_min(K_I)", {g.x.front(), g.x.back()}, {g.y.front(), g.y.back()});
   p.contours(g, levels, kBoundStyle);
