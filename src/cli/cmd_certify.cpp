@@ -19,9 +19,8 @@ namespace {
 
 struct CertifyArgs {
   std::string gains, model, json_out, cert, report, junit;
-  double gap = 1e-3, time_limit = 30;
-  int threads = 0;
-  bool json = false, quiet = false;
+  SearchArgs search{.time_limit = 30};
+  bool json = false;
 };
 
 nlohmann::json interval_json(const Interval& x) { return nlohmann::json::array({x.lower(), x.upper()}); }
@@ -36,7 +35,7 @@ nlohmann::json result_json(Verdict verdict, double alpha, bool alpha_chosen, con
   j["gains_file"] = gains.file.string();
   for (const auto& f : robot.input_files) j["inputs"]["sha256"][f.string()] = sha256_of_file(f);
   j["inputs"]["sha256"][gains.file.string()] = sha256_of_file(gains.file);
-  j["search"] = {{"relative_gap", a.gap}, {"time_limit_seconds", a.time_limit}};
+  j["search"] = {{"relative_gap", a.search.gap}, {"time_limit_seconds", a.search.time_limit}, {"max_boxes", a.search.max_boxes}};
   j["assumptions"] = report::certification_assumptions();
   j["alpha"] = alpha;
   j["alpha_chosen_by_fbverify"] = alpha_chosen;
@@ -112,8 +111,7 @@ int certify(const CertifyArgs& a) {
   if (robot.n_passive == 0)
     throw InputError({model_path.string()}, "the model has no passive coordinates: conditions (48)-(50) need a suspension");
   const ConstantsReport report =
-      compute_constants(robot, constants_options(a.gap, a.time_limit, a.threads, !a.quiet && !a.json),
-                        constants_the_conditions_use());
+      compute_constants(robot, constants_options(a.search, a.json), constants_the_conditions_use());
   const ConditionConstants constants = condition_constants(report);
   double alpha;
   bool chosen = false;
@@ -149,15 +147,12 @@ CertifyArgs g_args;
 
 void add_certify_options(CLI::App* cmd) {
   cmd->add_option("--model", g_args.model, "model file (default: the gains file's `model:`)");
-  cmd->add_option("--gap", g_args.gap, "target relative gap per constant (default 1e-3)")->check(CLI::PositiveNumber);
-  cmd->add_option("--time-limit", g_args.time_limit, "seconds per constant (default 30; 0: none)")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--threads", g_args.threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  add_search_options(cmd, g_args.search);
   cmd->add_option("--json-out", g_args.json_out, "also write the JSON result to this file");
   cmd->add_option("--cert", g_args.cert, "write a certificate that `fbverify check` replays");
   cmd->add_option("--report", g_args.report, "write a report: FILE.md (Markdown) or FILE.html (one self-contained page)");
   cmd->add_option("--junit", g_args.junit, "write the conditions as JUnit XML test cases (FILE.xml) for CI");
   cmd->add_flag("--json", g_args.json, "JSON output");
-  cmd->add_flag("--quiet", g_args.quiet, "no progress line");
 }
 
 }  // namespace
