@@ -27,6 +27,11 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(OpenSSL REQUIRED)
+# MPFI (on MPFR and GMP): `fbverify check --exact` (src/checker) and the core's test oracles.
+find_library(MPFI_LIBRARY mpfi REQUIRED)
+find_library(MPFR_LIBRARY mpfr REQUIRED)
+find_library(GMP_LIBRARY gmp REQUIRED)
+set(FBV_MPFI_LIBRARIES ${MPFI_LIBRARY} ${MPFR_LIBRARY} ${GMP_LIBRARY})
 
 configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/fbv/version.hpp @ONLY)
 
@@ -46,7 +51,7 @@ add_library(fbv STATIC ${FBV_SOURCES} src/empty.cpp)
 target_include_directories(fbv PUBLIC ${urdfdom_INCLUDE_DIRS})
 find_library(TINYXML_LIBRARY tinyxml REQUIRED)
 target_link_libraries(fbv PUBLIC fbv_core TBB::tbb yaml-cpp ${urdfdom_LIBRARIES} ${TINYXML_LIBRARY}
-  nlohmann_json::nlohmann_json fmt::fmt OpenSSL::Crypto)
+  nlohmann_json::nlohmann_json fmt::fmt OpenSSL::Crypto ${FBV_MPFI_LIBRARIES})
 
 file(GLOB FBV_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(fbverify ${FBV_CLI_SOURCES})

@@ -18,3 +18,7 @@ target_link_libraries(bench_constants PRIVATE fbv)
 find_package(NLopt REQUIRED)
 add_executable(bench_sampling sampling_bench.cpp)
 target_link_libraries(bench_sampling PRIVATE fbv NLopt::nlopt)
+
+# Replay of a certificate, fast versus --exact (MPFI), in the same run: `bench_check CERT`.
+add_executable(bench_check check_bench.cpp)
+target_link_libraries(bench_check PRIVATE fbv)

@@ -1,8 +1,5 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
-find_library(MPFR_LIBRARY mpfr REQUIRED)
-find_library(MPFI_LIBRARY mpfi REQUIRED)
-find_library(GMP_LIBRARY gmp REQUIRED)
 
 # One executable per source folder, mirroring src/.
 function(fbv_add_test_suite name)
@@ -14,7 +11,7 @@ function(fbv_add_test_suite name)
     PROPERTIES ENVIRONMENT "FBV_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endfunction()
 
-set(ORACLE_LIBS ${MPFI_LIBRARY} ${MPFR_LIBRARY} ${GMP_LIBRARY})
+set(ORACLE_LIBS ${FBV_MPFI_LIBRARIES})
 find_package(orocos_kdl QUIET)
 file(GLOB CORE_TEST_SOURCES CONFIGURE_DEPENDS core/*.cpp)
 fbv_add_test_suite(core_tests SOURCES ${CORE_TEST_SOURCES} LIBS fbv_core TBB::tbb ${ORACLE_LIBS})
@@ -46,6 +43,12 @@ if(TARGET model_tests)
   endforeach()
   set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${mujoco_existing_includes}")
   target_link_libraries(model_tests PRIVATE mujoco::mujoco)
+endif()
+
+# The tests of the MPFI backend (src/checker) reuse the core's elementary oracle.
+if(TARGET checker_tests)
+  target_sources(checker_tests PRIVATE core/elementary_oracle.cpp)
+  target_link_libraries(checker_tests PRIVATE TBB::tbb)
 endif()
 
 # The CLI tests run the built fbverify binary.

@@ -8,6 +8,7 @@
 #include "fbv/bnb/cover.hpp"
 #include "fbv/certify/certificate.hpp"
 #include "fbv/certify/conditions.hpp"
+#include "fbv/checker/mpfi_elementary.hpp"
 #include "fbv/constants/constants.hpp"
 
 #include <fmt/format.h>
@@ -67,7 +68,9 @@ Interval to_constant(const ConstantProblem& p, double v) {
 
 }  // namespace
 
-CheckReport check_certificate(const std::filesystem::path& file) {
+CheckReport check_certificate(const std::filesystem::path& file, const CheckOptions& options) {
+  // Before anything is evaluated (the model's constant subexpressions too).
+  const ElementaryBackendScope backend(options.exact ? mpfi_backend() : libm_backend());
   std::ifstream in(file);
   if (!in) throw InputError({file.string()}, "cannot read the certificate");
   nlohmann::json j;
@@ -79,6 +82,8 @@ CheckReport check_certificate(const std::filesystem::path& file) {
   if (!j.contains("fbverify_certificate") || j["fbverify_certificate"] != kCertificateFormat)
     throw InputError({file.string()}, "not an fbverify certificate of format " + std::to_string(kCertificateFormat));
   CheckReport r;
+  r.elementary_functions = elementary_backend().name;
+  r.elementary_functions_proven = elementary_backend().proven;
   const std::filesystem::path folder = file.parent_path().empty() ? "." : file.parent_path();
 
   for (const auto& [path, digest] : j["inputs"]["sha256"].items()) {
@@ -152,8 +157,6 @@ CheckReport check_certificate(const std::filesystem::path& file) {
     }
     (witness_ok ? r.passed : r.failed).push_back(name + ": the witness attains the claimed " + (supremum ? "lower" : "upper") + " side");
   }
-  r.not_checked.push_back("--exact (leaves re-evaluated with MPFI's proven elementary functions) is not implemented yet");
-
   const ConditionConstants cc = condition_constants(report);
   const Interval alpha = exact_interval(j["alpha"]);
   const auto conditions = evaluate_conditions(cc, gains, alpha);

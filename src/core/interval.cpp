@@ -1,8 +1,9 @@
-// Out-of-line parts of fbv::Interval: sqrt, the transcendental functions, decimal input, and
-// the bound helpers. Trusted core: every function here is checked against MPFR/MPFI in
+// Out-of-line parts of fbv::Interval: sqrt, the transcendental functions (glibc's, and the
+// backend hook that can replace them), decimal input, and the bound helpers. Trusted core: every function here is checked against MPFR/MPFI in
 // tests/core/interval_oracle_test.cpp.
 #include "fbv/core/interval.hpp"
 
+#include <atomic>
 #include <cerrno>
 #include <cfloat>
 #include <cmath>
@@ -138,24 +139,24 @@ Interval sqrt(const Interval& x) {
   return Interval::raw(std::fmax(lo_root, 0.0), hi_root);
 }
 
-Interval sin(const Interval& x) {
-  require_upward_rounding();
+namespace {
+
+// The default backend. Called in round-upward (the dispatchers below check it).
+Interval libm_sin(const Interval& x) {
   if (covers_a_period(x)) return Interval(-1.0, 1.0);
   const double sa = libm_nearest([](double v) { return std::sin(v); }, x.lower());
   const double sb = libm_nearest([](double v) { return std::sin(v); }, x.upper());
   return sinusoid_range(x, sa, sb, half_pi(), -half_pi());
 }
 
-Interval cos(const Interval& x) {
-  require_upward_rounding();
+Interval libm_cos(const Interval& x) {
   if (covers_a_period(x)) return Interval(-1.0, 1.0);
   const double ca = libm_nearest([](double v) { return std::cos(v); }, x.lower());
   const double cb = libm_nearest([](double v) { return std::cos(v); }, x.upper());
   return sinusoid_range(x, ca, cb, Interval(0.0), Interval::pi());
 }
 
-SinCos sincos(const Interval& x) {
-  require_upward_rounding();
+SinCos libm_sincos(const Interval& x) {
   if (covers_a_period(x)) return {Interval(-1.0, 1.0), Interval(-1.0, 1.0)};
   double sa, ca, sb, cb;
   libm_sincos_nearest(x.lower(), sa, ca);
@@ -169,8 +170,7 @@ SinCos sincos(const Interval& x) {
           sinusoid_range(x, ca, cb, Interval(0.0), Interval::pi())};
 }
 
-Interval tan(const Interval& x) {
-  require_upward_rounding();
+Interval libm_tan(const Interval& x) {
   // tan increases between consecutive poles pi/2 + k*pi.
   if (!x.is_finite() || x.width() >= kPiLower ||
       may_contain_lattice_point(x, half_pi(), Interval::pi()))
@@ -180,22 +180,64 @@ Interval tan(const Interval& x) {
   return Interval::raw(widen_down(ta), widen_up(tb));
 }
 
-Interval exp(const Interval& x) {
-  require_upward_rounding();
+Interval libm_exp(const Interval& x) {
   const double ea = libm_nearest([](double v) { return std::exp(v); }, x.lower());
   const double eb = libm_nearest([](double v) { return std::exp(v); }, x.upper());
   const double hi = std::isinf(eb) ? kInf : widen_up(eb);
   return Interval::raw(std::fmax(widen_down(ea), 0.0), hi);
 }
 
-Interval log(const Interval& x) {
-  require_upward_rounding();
+Interval libm_log(const Interval& x) {
   if (x.upper() <= 0.0) return Interval::entire();  // defined nowhere on [x]
   const double lb = libm_nearest([](double v) { return std::log(v); }, x.upper());
   const double hi = std::isinf(lb) ? kInf : widen_up(lb);
   if (x.lower() <= 0.0) return Interval::raw(-kInf, hi);  // enclosed on [x] ∩ (0, inf)
   const double la = libm_nearest([](double v) { return std::log(v); }, x.lower());
   return Interval::raw(widen_down(la), hi);
+}
+
+constexpr ElementaryBackend kLibmBackend{
+    "glibc, widened by 2 ulps", false, libm_sin, libm_cos, libm_sincos, libm_tan, libm_exp, libm_log};
+
+// Read on every call, possibly from many threads at once; written only by the scope below.
+std::atomic<const ElementaryBackend*> backend_in_force{&kLibmBackend};
+
+}  // namespace
+
+const ElementaryBackend& libm_backend() { return kLibmBackend; }
+const ElementaryBackend& elementary_backend() {
+  return *backend_in_force.load(std::memory_order_acquire);
+}
+
+ElementaryBackendScope::ElementaryBackendScope(const ElementaryBackend& backend)
+    : previous_(backend_in_force.exchange(&backend, std::memory_order_acq_rel)) {}
+ElementaryBackendScope::~ElementaryBackendScope() {
+  backend_in_force.store(previous_, std::memory_order_release);
+}
+
+Interval sin(const Interval& x) {
+  require_upward_rounding();
+  return elementary_backend().sin(x);
+}
+Interval cos(const Interval& x) {
+  require_upward_rounding();
+  return elementary_backend().cos(x);
+}
+SinCos sincos(const Interval& x) {
+  require_upward_rounding();
+  return elementary_backend().sincos(x);
+}
+Interval tan(const Interval& x) {
+  require_upward_rounding();
+  return elementary_backend().tan(x);
+}
+Interval exp(const Interval& x) {
+  require_upward_rounding();
+  return elementary_backend().exp(x);
+}
+Interval log(const Interval& x) {
+  require_upward_rounding();
+  return elementary_backend().log(x);
 }
 
 namespace {

@@ -1,5 +1,5 @@
 // A certificate replays; any change to a gain, a bound, a box or an input file makes the check
-// fail.
+// fail, with the default elementary functions and with MPFI's (`check --exact`).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -8,6 +8,7 @@
 
 #include "fbv/certify/certificate.hpp"
 #include "fbv/checker/check.hpp"
+#include "fbv/io/input_error.hpp"
 
 namespace fbv {
 namespace {
@@ -19,7 +20,8 @@ fs::path source_dir() {
   return env ? fs::path(env) : fs::path(__FILE__).parent_path().parent_path().parent_path();
 }
 
-class Tampering : public ::testing::Test {
+// The parameter: whether the check is `--exact`.
+class Tampering : public ::testing::TestWithParam<bool> {
  protected:
   // One certificate for all tests (computed with a small budget: a valid certificate of
   // whatever verdict), in a private copy of the rover model.
@@ -43,24 +45,27 @@ class Tampering : public ::testing::Test {
   }
   static void TearDownTestSuite() { fs::remove_all(dir_); }
 
-  // Writes `cert` next to the inputs and checks it.
-  static CheckReport check(const nlohmann::json& cert) {
+  // Writes `cert` next to the inputs and checks it; afterwards the default backend is in force.
+  CheckReport check(const nlohmann::json& cert) const {
     const fs::path file = dir_ / "c.json";
     std::ofstream(file) << cert.dump();
-    return check_certificate(file);
+    CheckReport r = check_certificate(file, {.exact = GetParam()});
+    EXPECT_EQ(&elementary_backend(), &libm_backend());
+    EXPECT_EQ(r.elementary_functions_proven, GetParam());
+    return r;
   }
 
   static inline fs::path dir_;
   static inline nlohmann::json certificate_;
 };
 
-TEST_F(Tampering, UntouchedCertificatePasses) {
+TEST_P(Tampering, UntouchedCertificatePasses) {
   const CheckReport r = check(certificate_);
   for (const auto& f : r.failed) ADD_FAILURE() << f;
   EXPECT_TRUE(r.ok());
 }
 
-TEST_F(Tampering, ChangedGainsFileFails) {
+TEST_P(Tampering, ChangedGainsFileFails) {
   const fs::path gains = dir_ / "gains-certified.yaml";
   const std::string original = [&] { std::ifstream in(gains); return std::string(std::istreambuf_iterator<char>(in), {}); }();
   std::ofstream(gains) << original << "\n# tampered\n";
@@ -69,7 +74,7 @@ TEST_F(Tampering, ChangedGainsFileFails) {
   EXPECT_TRUE(check(certificate_).ok());
 }
 
-TEST_F(Tampering, ChangedModelFileFails) {
+TEST_P(Tampering, ChangedModelFileFails) {
   const fs::path urdf = dir_ / "robot_controlsim_v3.urdf";
   const std::string original = [&] { std::ifstream in(urdf); return std::string(std::istreambuf_iterator<char>(in), {}); }();
   std::ofstream(urdf) << original << "<!-- tampered -->\n";
@@ -77,7 +82,7 @@ TEST_F(Tampering, ChangedModelFileFails) {
   std::ofstream(urdf) << original;
 }
 
-TEST_F(Tampering, TighterClaimedBoundFails) {
+TEST_P(Tampering, TighterClaimedBoundFails) {
   nlohmann::json c = certificate_;
   auto& e = c["constants"]["lambda_max_H"]["enclosure"];
   const double upper = std::strtod(e[1].get<std::string>().c_str(), nullptr);
@@ -87,7 +92,7 @@ TEST_F(Tampering, TighterClaimedBoundFails) {
   EXPECT_FALSE(check(c).ok());
 }
 
-TEST_F(Tampering, LoweredLeafBoundIsHarmlessButAChangedTreeFails) {
+TEST_P(Tampering, LoweredLeafBoundIsHarmlessButAChangedTreeFails) {
   nlohmann::json c = certificate_;
   // The checker recomputes leaf bounds, so a recorded leaf bound cannot fake a proof; a changed
   // split (a different box) breaks the tree or the replayed bound.
@@ -101,14 +106,14 @@ TEST_F(Tampering, LoweredLeafBoundIsHarmlessButAChangedTreeFails) {
   EXPECT_TRUE(k_c_failed || !r.ok());
 }
 
-TEST_F(Tampering, TruncatedCoverFails) {
+TEST_P(Tampering, TruncatedCoverFails) {
   nlohmann::json c = certificate_;
   std::string splits = c["constants"]["k_g"]["cover"]["splits"];
   c["constants"]["k_g"]["cover"]["splits"] = splits.substr(0, splits.size() - 1);
   EXPECT_FALSE(check(c).ok());
 }
 
-TEST_F(Tampering, ChangedAlphaOrVerdictFails) {
+TEST_P(Tampering, ChangedAlphaOrVerdictFails) {
   nlohmann::json c = certificate_;
   c["verdict"] = c["verdict"] == "certified" ? "not_certified" : "certified";
   EXPECT_FALSE(check(c).ok());
@@ -117,11 +122,19 @@ TEST_F(Tampering, ChangedAlphaOrVerdictFails) {
   EXPECT_FALSE(check(d).ok());
 }
 
-TEST_F(Tampering, ChangedDomainFails) {
+TEST_P(Tampering, ChangedDomainFails) {
   nlohmann::json c = certificate_;
   c["domain"]["pitch"] = {"-0x1p-1", "0x1p-1"};
   EXPECT_FALSE(check(c).ok());
 }
+
+TEST_P(Tampering, UnreadableCertificateLeavesTheDefaultBackend) {
+  EXPECT_THROW(check_certificate(dir_ / "missing.json", {.exact = GetParam()}), InputError);
+  EXPECT_EQ(&elementary_backend(), &libm_backend());
+}
+
+INSTANTIATE_TEST_SUITE_P(ElementaryFunctions, Tampering, ::testing::Values(false, true),
+                         [](const auto& info) { return info.param ? "Exact" : "Fast"; });
 
 }  // namespace
 }  // namespace fbv

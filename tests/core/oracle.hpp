@@ -421,8 +421,14 @@ Stats run_chunks(std::uint64_t seed, std::size_t total, Check check, std::size_t
 
 // The registries of checks, for the thread tests (defined next to the tests they serve).
 std::vector<NamedCheck> interval_checks();    // interval_oracle_test.cpp
-std::vector<NamedCheck> elementary_checks();  // elementary_oracle_test.cpp
+std::vector<NamedCheck> elementary_checks();  // elementary_oracle.cpp, of the backend in force
 std::vector<NamedCheck> decimal_checks();     // decimal_oracle_test.cpp
 std::vector<NamedCheck> dual_checks();        // dual_oracle_test.cpp
+
+// The operands of elementary_checks() (elementary_oracle.cpp), and its edge-case expectations.
+Interval trig_operand(Gen& g);
+Interval exp_operand(Gen& g);
+Interval log_operand(Gen& g);
+void expect_elementary_edge_cases();
 
 }  // namespace oracle

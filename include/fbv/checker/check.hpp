@@ -7,7 +7,9 @@
 // objective the search used: src/constants), checks that the re-derived bound is at least as
 // tight as the claimed one and that the witness attains the claimed other side, and re-derives
 // every inequality in interval arithmetic from the claimed enclosures and the gains file.
-// NOT YET: `--exact` (re-evaluation with MPFI's proven elementary functions).
+// With `exact`, everything is evaluated with MPFI's proven elementary functions
+// (fbv/checker/mpfi_elementary.hpp) instead of glibc's: the replay then does not rest on
+// kTranscendentalAssumption.
 #pragma once
 
 #include <filesystem>
@@ -16,12 +18,18 @@
 
 namespace fbv {
 
+struct CheckOptions {
+  bool exact = false;
+};
+
 struct CheckReport {
   std::vector<std::string> passed, failed, not_checked;
+  std::string elementary_functions;  // the backend's name (fbv::ElementaryBackend)
+  bool elementary_functions_proven = false;
   bool ok() const { return failed.empty(); }
 };
 
 // Throws InputError if the certificate cannot be read or is not a certificate.
-CheckReport check_certificate(const std::filesystem::path& certificate);
+CheckReport check_certificate(const std::filesystem::path& certificate, const CheckOptions& options = {});
 
 }  // namespace fbv

@@ -7,7 +7,8 @@
 //  * sqrt: not Boost's (it switches modes and GCC may reuse one result for both bounds, see
 //    notes/RIGOR.md); the upper bound is sqrt rounded up, the lower bound the same value or its
 //    predecessor, decided by an exact square test;
-//  * sin, cos, tan, exp, log: see elementary.cpp and kTranscendentalAssumption below;
+//  * sin, cos, tan, exp, log: dispatched through the ElementaryBackend in force (below); the
+//    default one rests on glibc and kTranscendentalAssumption (interval.cpp);
 //  * any NaN bound produced by an operation (inf - inf, division by [0, 0], ...) becomes the
 //    entire line, which encloses everything.
 // Relational operators (<, <=, >, >=) exist only so Eigen's algorithms compile; they mean
@@ -142,6 +143,39 @@ SinCos sincos(const Interval& x);
 Interval tan(const Interval& x);
 Interval exp(const Interval& x);
 Interval log(const Interval& x);
+
+// The interval elementary functions above call the backend in force, so that `fbverify check
+// --exact` can replay a certificate with MPFI's proven functions (src/checker) while the core
+// depends on nothing but libm. Each function is called with round-upward in force and returns
+// with it in force; it encloses the range over [x] ([-1, 1] bounds sin and cos; tan is the whole
+// line wherever [x] may reach a pole; log encloses the range over [x] ∩ (0, inf), and is the whole
+// line where that part is empty).
+struct ElementaryBackend {
+  const char* name;  // what the functions rest on, as printed by `fbverify check`
+  bool proven;       // false: they rest on kTranscendentalAssumption
+  Interval (*sin)(const Interval&);
+  Interval (*cos)(const Interval&);
+  SinCos (*sincos)(const Interval&);
+  Interval (*tan)(const Interval&);
+  Interval (*exp)(const Interval&);
+  Interval (*log)(const Interval&);
+};
+const ElementaryBackend& libm_backend();         // the default: glibc widened by 2 ulps
+const ElementaryBackend& elementary_backend();   // the one in force
+
+// Puts `backend` in force for its lifetime, then the previous one again. Worker threads read the
+// backend without locking: construct the scope before interval work starts, and not while other
+// threads evaluate.
+class ElementaryBackendScope {
+ public:
+  explicit ElementaryBackendScope(const ElementaryBackend& backend);
+  ~ElementaryBackendScope();
+  ElementaryBackendScope(const ElementaryBackendScope&) = delete;
+  ElementaryBackendScope& operator=(const ElementaryBackendScope&) = delete;
+
+ private:
+  const ElementaryBackend* previous_;
+};
 
 inline Interval hull(const Interval& x, const Interval& y) {
   return Interval::raw(std::fmin(x.lower(), y.lower()), std::fmax(x.upper(), y.upper()));
