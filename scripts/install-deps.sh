@@ -8,6 +8,8 @@ packages=(
   libeigen3-dev libboost-dev libtbb-dev
   liburdfdom-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev libssl-dev
   libtinyxml-dev libgtest-dev libgmock-dev libbenchmark-dev
+  # MPFI: `fbverify check --exact` links it (the tests use it as an oracle); these bring the
+  # runtime libraries libmpfi0, libmpfr6 and libgmp10 with them.
   libmpfr-dev libmpfi-dev libgmp-dev
   liborocos-kdl-dev libmujoco-dev libnlopt-dev
 )

@@ -61,6 +61,13 @@ double replay_cover(const ConstantProblem& p, const bnb::Cover& cover) {
   return extreme;
 }
 
+// Under --exact the inclusion functions see MPFI's enclosures, a few ulps tighter than the fast
+// core's, and the steps that are not inclusion-isotone (midpoint preconditioning, approximate
+// eigenvectors) can carry that into the last digits of a bound, to either side. A re-derived
+// bound that misses the claimed one by at most this relative amount confirms the claim, and the
+// conditions are re-derived from the bound this replay proves; a larger miss is a failure.
+constexpr double kExactRelativeSlack = 1e-12;
+
 Interval to_constant(const ConstantProblem& p, double v) {
   RoundingScope rounding;
   return p.to_constant ? p.to_constant(v) : Interval(v);
@@ -140,10 +147,18 @@ CheckReport check_certificate(const std::filesystem::path& file, const CheckOpti
     const double radius = j["constants"].contains("k_x") ? exact(j["constants"]["k_x"]["enclosure"][1]) : 0.0;
     const ConstantProblem problem = constant_problem(robot, name, radius);
     const Interval replayed = to_constant(problem, replay_cover(problem, cover));
-    const bool bound_ok = supremum ? replayed.upper() <= c.upper : replayed.lower() >= c.lower;
-    (bound_ok ? r.passed : r.failed)
-        .push_back(fmt::format("{}: {} leaves partition the domain; re-evaluated, they prove {} {:.10g}", name, leaves,
-                               supremum ? "<=" : ">=", supremum ? replayed.upper() : replayed.lower()));
+    const double proven = supremum ? replayed.upper() : replayed.lower();
+    double& claimed = supremum ? report.constants.back().upper : report.constants.back().lower;
+    const bool proves_claim = supremum ? proven <= claimed : proven >= claimed;
+    const bool near_claim = options.exact && std::fabs(proven - claimed) <= kExactRelativeSlack * std::fabs(claimed);
+    std::string line = fmt::format("{}: {} leaves partition the domain; re-evaluated, they prove {} {:.{}g}", name,
+                                   leaves, supremum ? "<=" : ">=", proven, proves_claim ? 10 : 17);
+    if (!proves_claim) line += fmt::format(" (the certificate claims {:.17g})", claimed);
+    if (!proves_claim && near_claim) {
+      line += "; the conditions use the proven bound";
+      claimed = proven;
+    }
+    (proves_claim || near_claim ? r.passed : r.failed).push_back(line);
     std::vector<double> point;
     for (const auto& coordinate : problem.coordinates)
       for (const auto& [n, v] : c.witness)

@@ -92,6 +92,24 @@ TEST_P(Tampering, TighterClaimedBoundFails) {
   EXPECT_FALSE(check(c).ok());
 }
 
+// A claim a few ulps too tight is what MPFI's slightly different enclosures can produce through
+// midpoint-dependent steps: --exact accepts it and re-derives the conditions from its own bound;
+// the fast replay, which must reproduce the search bit for bit, refuses it.
+TEST_P(Tampering, ClaimAFewUlpsTooTightPassesOnlyUnderExact) {
+  nlohmann::json c = certificate_;
+  auto& e = c["constants"]["lambda_max_H"]["enclosure"];
+  double upper = std::strtod(e[1].get<std::string>().c_str(), nullptr);
+  for (int i = 0; i < 4; ++i) upper = next_down(upper);
+  char t[40];
+  std::snprintf(t, sizeof t, "%a", upper);
+  e[1] = t;
+  const CheckReport r = check(c);
+  EXPECT_EQ(r.ok(), GetParam());
+  bool uses_proven = false;
+  for (const auto& p : r.passed) uses_proven = uses_proven || p.find("the conditions use the proven bound") != std::string::npos;
+  EXPECT_EQ(uses_proven, GetParam());
+}
+
 TEST_P(Tampering, LoweredLeafBoundIsHarmlessButAChangedTreeFails) {
   nlohmann::json c = certificate_;
   // The checker recomputes leaf bounds, so a recorded leaf bound cannot fake a proof; a changed
