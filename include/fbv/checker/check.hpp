@@ -9,7 +9,8 @@
 // every inequality in interval arithmetic from the claimed enclosures and the gains file.
 // With `exact`, everything is evaluated with MPFI's proven elementary functions
 // (fbv/checker/mpfi_elementary.hpp) instead of glibc's: the replay then does not rest on
-// kTranscendentalAssumption.
+// kTranscendentalAssumption. A re-derived bound may then miss the claim by a few ulps; within a
+// relative 1e-12 it confirms the claim and the conditions use it (check.cpp, docs/cli.md).
 #pragma once
 
 #include <filesystem>

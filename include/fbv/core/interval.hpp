@@ -29,7 +29,8 @@
 
 namespace fbv {
 
-// Stated in every certificate: the transcendental functions rest on it.
+// Stated in every certificate: the default elementary backend rests on it (`fbverify check
+// --exact` replays with MPFI's instead, see ElementaryBackend below).
 inline constexpr const char* kTranscendentalAssumption =
     "sin, cos, tan, exp and log are glibc's double functions called in round-to-nearest, each "
     "result widened outward by 2 ulps; this assumes glibc's documented accuracy on x86-64 "
