@@ -23,3 +23,7 @@ target_link_libraries(bench_sampling PRIVATE fbv NLopt::nlopt)
 # joints): `bench_scaling models/rover [gap] [limit]` (scripts/scaling-benchmark.sh).
 add_executable(bench_scaling scaling_bench.cpp)
 target_link_libraries(bench_scaling PRIVATE fbv)
+
+# Replay of a certificate, fast versus --exact (MPFI), in the same run: `bench_check CERT`.
+add_executable(bench_check check_bench.cpp)
+target_link_libraries(bench_check PRIVATE fbv)

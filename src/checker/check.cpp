@@ -8,6 +8,7 @@
 #include "fbv/bnb/cover.hpp"
 #include "fbv/certify/certificate.hpp"
 #include "fbv/certify/conditions.hpp"
+#include "fbv/checker/mpfi_elementary.hpp"
 #include "fbv/constants/constants.hpp"
 
 #include <fmt/format.h>
@@ -60,6 +61,13 @@ double replay_cover(const ConstantProblem& p, const bnb::Cover& cover) {
   return extreme;
 }
 
+// Under --exact the inclusion functions see MPFI's enclosures, a few ulps tighter than the fast
+// core's, and the steps that are not inclusion-isotone (midpoint preconditioning, approximate
+// eigenvectors) can carry that into the last digits of a bound, to either side. A re-derived
+// bound that misses the claimed one by at most this relative amount confirms the claim, and the
+// conditions are re-derived from the bound this replay proves; a larger miss is a failure.
+constexpr double kExactRelativeSlack = 1e-12;
+
 Interval to_constant(const ConstantProblem& p, double v) {
   RoundingScope rounding;
   return p.to_constant ? p.to_constant(v) : Interval(v);
@@ -67,7 +75,9 @@ Interval to_constant(const ConstantProblem& p, double v) {
 
 }  // namespace
 
-CheckReport check_certificate(const std::filesystem::path& file) {
+CheckReport check_certificate(const std::filesystem::path& file, const CheckOptions& options) {
+  // Before anything is evaluated (the model's constant subexpressions too).
+  const ElementaryBackendScope backend(options.exact ? mpfi_backend() : libm_backend());
   std::ifstream in(file);
   if (!in) throw InputError({file.string()}, "cannot read the certificate");
   nlohmann::json j;
@@ -79,6 +89,8 @@ CheckReport check_certificate(const std::filesystem::path& file) {
   if (!j.contains("fbverify_certificate") || j["fbverify_certificate"] != kCertificateFormat)
     throw InputError({file.string()}, "not an fbverify certificate of format " + std::to_string(kCertificateFormat));
   CheckReport r;
+  r.elementary_functions = elementary_backend().name;
+  r.elementary_functions_proven = elementary_backend().proven;
   const std::filesystem::path folder = file.parent_path().empty() ? "." : file.parent_path();
 
   for (const auto& [path, digest] : j["inputs"]["sha256"].items()) {
@@ -135,10 +147,18 @@ CheckReport check_certificate(const std::filesystem::path& file) {
     const double radius = j["constants"].contains("k_x") ? exact(j["constants"]["k_x"]["enclosure"][1]) : 0.0;
     const ConstantProblem problem = constant_problem(robot, name, radius);
     const Interval replayed = to_constant(problem, replay_cover(problem, cover));
-    const bool bound_ok = supremum ? replayed.upper() <= c.upper : replayed.lower() >= c.lower;
-    (bound_ok ? r.passed : r.failed)
-        .push_back(fmt::format("{}: {} leaves partition the domain; re-evaluated, they prove {} {:.10g}", name, leaves,
-                               supremum ? "<=" : ">=", supremum ? replayed.upper() : replayed.lower()));
+    const double proven = supremum ? replayed.upper() : replayed.lower();
+    double& claimed = supremum ? report.constants.back().upper : report.constants.back().lower;
+    const bool proves_claim = supremum ? proven <= claimed : proven >= claimed;
+    const bool near_claim = options.exact && std::fabs(proven - claimed) <= kExactRelativeSlack * std::fabs(claimed);
+    std::string line = fmt::format("{}: {} leaves partition the domain; re-evaluated, they prove {} {:.{}g}", name,
+                                   leaves, supremum ? "<=" : ">=", proven, proves_claim ? 10 : 17);
+    if (!proves_claim) line += fmt::format(" (the certificate claims {:.17g})", claimed);
+    if (!proves_claim && near_claim) {
+      line += "; the conditions use the proven bound";
+      claimed = proven;
+    }
+    (proves_claim || near_claim ? r.passed : r.failed).push_back(line);
     std::vector<double> point;
     for (const auto& coordinate : problem.coordinates)
       for (const auto& [n, v] : c.witness)
@@ -152,8 +172,6 @@ CheckReport check_certificate(const std::filesystem::path& file) {
     }
     (witness_ok ? r.passed : r.failed).push_back(name + ": the witness attains the claimed " + (supremum ? "lower" : "upper") + " side");
   }
-  r.not_checked.push_back("--exact (leaves re-evaluated with MPFI's proven elementary functions) is not implemented yet");
-
   const ConditionConstants cc = condition_constants(report);
   const Interval alpha = exact_interval(j["alpha"]);
   const auto conditions = evaluate_conditions(cc, gains, alpha);
