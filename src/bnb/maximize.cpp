@@ -180,11 +180,12 @@ Result maximize(const Objective& f, const Box& domain, const Options& options) {
 
   double lower = -kInf;
   std::vector<double> witness = midpoint(domain);
+  std::vector<std::pair<std::string, double>> witness_parameters;
   double best_estimate = -kInf;
   // A witness counts only through a rigorous evaluation at its point.
   auto try_witness = [&](const std::vector<double>& x) {
     const Witness w = f.witness(x);
-    if (w.valid && w.value.lower() > lower) lower = w.value.lower(), witness = w.point;
+    if (w.valid && w.value.lower() > lower) lower = w.value.lower(), witness = w.point, witness_parameters = w.parameters;
   };
 
   {
@@ -262,6 +263,7 @@ Result maximize(const Objective& f, const Box& domain, const Options& options) {
   result.lower = lower;
   result.upper = upper;
   result.witness = witness;
+  result.witness_parameters = witness_parameters;
   result.seconds = elapsed();
   result.cover.domain = domain;
   write_preorder(nodes, result.cover);

@@ -1,6 +1,8 @@
 #include "fbv/checker/check.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -144,9 +146,22 @@ CheckReport check_certificate(const std::filesystem::path& file) {
       for (const auto& [n, v] : c.witness)
         if (n == coordinate) point.push_back(v);
     bool witness_ok = point.size() == problem.coordinates.size();
+    // A witness under a payload range names the admissible payload it was attained at.
+    std::optional<RobotModel> at;
+    std::optional<ConstantProblem> at_problem;
+    if (const auto index = recorded_candidate(c.witness); index && robot.payload) {
+      const auto candidates = payload_candidates(*robot.payload);
+      witness_ok = witness_ok && *index < static_cast<int>(candidates.size());
+      if (witness_ok) {
+        for (const auto& entry : witness_entries(candidates, *index))
+          witness_ok = witness_ok && std::find(c.witness.begin(), c.witness.end(), entry) != c.witness.end();
+        at.emplace(at_payload(robot, candidates[*index]));
+        at_problem.emplace(constant_problem(*at, name, radius));
+      }
+    }
     if (witness_ok) {
       RoundingScope rounding;
-      const bnb::Witness w = problem.objective->witness(point);
+      const bnb::Witness w = (at_problem ? *at_problem : problem).objective->witness(point);
       const Interval value = to_constant(problem, supremum ? w.value.lower() : w.value.upper());
       witness_ok = w.valid && (supremum ? value.lower() >= c.lower : value.upper() <= c.upper);
     }

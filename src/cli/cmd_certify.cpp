@@ -1,7 +1,9 @@
 // fbverify --certify GAINS (also `fbverify certify GAINS`): the verdict on a gains file.
 #include <fmt/format.h>
 
+#include <chrono>
 #include <fstream>
+#include <optional>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -20,7 +22,36 @@ struct CertifyArgs {
   double gap = 1e-3, time_limit = 30;
   int threads = 0;
   bool json = false, quiet = false;
+  bool max_payload = false, sweep_domain = false;
+  double tolerance = 0;  // of the sweeps; 0: 1% of the range searched
+  double sweep_max = 1;  // --sweep-domain searches s in (0, sweep_max]
 };
+
+// The verdict on one robot and gains, with what it rests on.
+struct Outcome {
+  ConstantsReport report;
+  double alpha = 1;
+  bool alpha_chosen = false;
+  Interval alpha_enclosure;
+  std::vector<ConditionResult> conditions;
+  Verdict verdict = Verdict::kInconclusive;
+};
+
+Outcome decide(const RobotModel& robot, const Gains& gains, const CertifyArgs& a) {
+  Outcome o;
+  o.report = compute_constants(robot, constants_options(a.gap, a.time_limit, a.threads, !a.quiet && !a.json));
+  const ConditionConstants constants = condition_constants(o.report);
+  if (gains.alpha) {
+    o.alpha = gains.alpha->midpoint();
+  } else {
+    o.alpha = choose_alpha(constants, gains).value_or(1.0);
+    o.alpha_chosen = true;
+  }
+  o.alpha_enclosure = gains.alpha ? *gains.alpha : Interval(o.alpha);
+  o.conditions = evaluate_conditions(constants, gains, o.alpha_enclosure);
+  o.verdict = verdict_of(o.conditions);
+  return o;
+}
 
 nlohmann::json interval_json(const Interval& x) { return nlohmann::json::array({x.lower(), x.upper()}); }
 
@@ -79,6 +110,77 @@ void print_screen(Verdict verdict, double alpha, bool chosen, const std::vector<
   std::cout << "\nValues are the conservative sides of certified enclosures (margin > 0 proves the condition).\n";
 }
 
+// The conditions that keep a verdict from being CERTIFIED, e.g. "(46) violated".
+std::string limiting_conditions(const std::vector<ConditionResult>& conditions) {
+  std::string out;
+  for (const auto& c : conditions)
+    if (c.decides && c.truth != Truth::kHolds)
+      out += fmt::format("{}({}) {}, margin {:.4g}", out.empty() ? "" : "; ", c.id, to_string(c.truth),
+                         c.truth == Truth::kViolated ? c.margin.upper() : c.margin.lower());
+  return out;
+}
+
+// --max-payload (bisection on the payload mass's upper end, from its lower end to the declared
+// one) and --sweep-domain (bisection on a factor s scaling the passive box about the rest point,
+// in (0, --sweep-max]): the largest value at which the gains certify. Each step recomputes the
+// constants. A larger range contains a smaller one, so the verdict is monotone in the exact
+// constants; with a finite budget a step may come out inconclusive, and counts as a failure.
+int sweep(const RobotModel& robot, const Gains& gains, const CertifyArgs& a) {
+  if (a.max_payload && a.sweep_domain) throw InputError({"--max-payload"}, "give --max-payload or --sweep-domain, not both");
+  if (a.max_payload && (!robot.payload || robot.payload->mass.is_point()))
+    throw InputError({robot.model_file.string()}, "--max-payload needs a `payload:` block with a mass range [lo, hi]");
+  const std::string what = a.max_payload ? "payload mass upper end (kg)" : "passive domain scale s";
+  double lo = a.max_payload ? robot.payload->mass.low.upper() : 0.0;
+  double hi = a.max_payload ? robot.payload->mass.high.lower() : a.sweep_max;
+  const double tolerance = a.tolerance > 0 ? a.tolerance : 0.01 * (hi - lo);
+  auto robot_at = [&](double x) {
+    if (a.sweep_domain) return with_passive_domain_scaled(robot, x);
+    Payload p = *robot.payload;
+    p.mass.high = Interval(x);
+    return with_payload(robot, p);
+  };
+  std::optional<double> certified;
+  std::string limits;
+  nlohmann::json steps = nlohmann::json::array();
+  const auto start = std::chrono::steady_clock::now();
+  auto step = [&](double x) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const Outcome o = decide(robot_at(x), gains, a);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const bool ok = o.verdict == Verdict::kCertified;
+    if (!a.json) std::cout << fmt::format("{} = {:<10.6g} {:<14} ({:.0f} s){}\n", what, x, to_string(o.verdict), seconds,
+                                          ok ? "" : "  " + limiting_conditions(o.conditions));
+    steps.push_back({{"value", x}, {"verdict", to_string(o.verdict)}, {"seconds", seconds}, {"limited_by", limiting_conditions(o.conditions)}});
+    if (ok) certified = x;
+    else limits = limiting_conditions(o.conditions);
+    return ok;
+  };
+  if (!step(hi)) {
+    double fail = hi;
+    while (fail - lo > tolerance) {
+      const double mid = 0.5 * (lo + fail);
+      (step(mid) ? lo : fail) = mid;
+    }
+    hi = fail;
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (a.json) {
+    std::cout << nlohmann::json{{"sweep", a.max_payload ? "max_payload" : "domain"}, {"certified", certified ? nlohmann::json(*certified) : nlohmann::json()},
+                                {"first_failing", certified && *certified == hi ? nlohmann::json() : nlohmann::json(hi)},
+                                {"limited_by", limits}, {"steps", steps}, {"seconds", seconds}}
+                     .dump(2)
+              << "\n";
+  } else if (!certified) {
+    std::cout << fmt::format("\nNo tested {} certifies (down to {:.6g}); limited by {}. {:.0f} s.\n", what, lo, limits, seconds);
+  } else if (*certified == hi) {
+    std::cout << fmt::format("\nCERTIFIED over the whole range searched: {} = {:.6g}. {:.0f} s.\n", what, hi, seconds);
+  } else {
+    std::cout << fmt::format("\nLargest certified {}: {:.6g} (not certified at {:.6g}: {}). {:.0f} s.\n", what, *certified, hi,
+                             limits, seconds);
+  }
+  return certified ? exit_code::kSuccess : exit_code::kNotCertified;
+}
+
 int certify(const CertifyArgs& a) {
   std::filesystem::path model_path = a.model;
   if (model_path.empty()) {
@@ -91,30 +193,20 @@ int certify(const CertifyArgs& a) {
   const Gains gains = load_gains(a.gains, robot);
   if (robot.n_passive == 0)
     throw InputError({model_path.string()}, "the model has no passive coordinates: conditions (48)-(50) need a suspension");
-  const ConstantsReport report =
-      compute_constants(robot, constants_options(a.gap, a.time_limit, a.threads, !a.quiet && !a.json));
-  const ConditionConstants constants = condition_constants(report);
-  double alpha;
-  bool chosen = false;
-  if (gains.alpha) {
-    alpha = gains.alpha->midpoint();
-  } else {
-    alpha = choose_alpha(constants, gains).value_or(1.0);
-    chosen = true;
-  }
-  const Interval alpha_enclosure = gains.alpha ? *gains.alpha : Interval(alpha);
-  const auto conditions = evaluate_conditions(constants, gains, alpha_enclosure);
-  const Verdict verdict = verdict_of(conditions);
-  const nlohmann::json j = result_json(verdict, alpha, chosen, conditions, report, gains);
+  if (a.max_payload || a.sweep_domain) return sweep(robot, gains, a);
+  const Outcome o = decide(robot, gains, a);
+  const nlohmann::json j = result_json(o.verdict, o.alpha, o.alpha_chosen, o.conditions, o.report, gains);
   if (!a.json_out.empty()) std::ofstream(a.json_out) << j.dump(2) << "\n";
   if (!a.cert.empty())
-    std::ofstream(a.cert) << make_certificate({robot, gains, report, alpha_enclosure, chosen, conditions, verdict}, a.cert).dump(1)
+    std::ofstream(a.cert) << make_certificate({robot, gains, o.report, o.alpha_enclosure, o.alpha_chosen, o.conditions, o.verdict},
+                                              a.cert)
+                                 .dump(1)
                           << "\n";
   if (a.json)
     std::cout << j.dump(2) << "\n";
   else
-    print_screen(verdict, alpha, chosen, conditions, gains, robot);
-  switch (verdict) {
+    print_screen(o.verdict, o.alpha, o.alpha_chosen, o.conditions, gains, robot);
+  switch (o.verdict) {
     case Verdict::kCertified: return exit_code::kSuccess;
     case Verdict::kNotCertified: return exit_code::kNotCertified;
     case Verdict::kInconclusive: return exit_code::kInconclusive;
@@ -133,6 +225,11 @@ void add_certify_options(CLI::App* cmd) {
   cmd->add_option("--cert", g_args.cert, "write a certificate that `fbverify check` replays");
   cmd->add_flag("--json", g_args.json, "JSON output");
   cmd->add_flag("--quiet", g_args.quiet, "no progress line");
+  cmd->add_flag("--max-payload", g_args.max_payload, "largest payload mass upper end that certifies (bisection)");
+  cmd->add_flag("--sweep-domain", g_args.sweep_domain, "largest scale of the passive box that certifies (bisection)");
+  cmd->add_option("--tolerance", g_args.tolerance, "bisection tolerance of the sweeps (default: 1% of the range)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--sweep-max", g_args.sweep_max, "--sweep-domain searches s in (0, this] (default 1)")->check(CLI::PositiveNumber);
 }
 
 }  // namespace

@@ -2,7 +2,9 @@
 // enclosures over a box (--box).
 #include <fmt/format.h>
 
+#include <cmath>
 #include <iostream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
@@ -16,7 +18,7 @@ namespace fbv::cli {
 namespace {
 
 struct EvalArgs {
-  std::string model, state, velocity, box;
+  std::string model, state, velocity, box, payload;
   bool json = false;
 };
 
@@ -120,8 +122,44 @@ void print_human(const nlohmann::json& j) {
   }
 }
 
+// --payload candidate=N (a witness's recorded payload) or mass=M,com_x=X,com_y=Y,com_z=Z (unnamed:
+// the range's lower end; inertia: the given tensor, or none for a payload bounded by a radius).
+PayloadPoint payload_point(const RobotModel& robot, const std::string& text) {
+  if (!robot.payload) throw InputError({"--payload"}, "the model has no `payload:` block");
+  const Payload& p = *robot.payload;
+  const auto candidates = payload_candidates(p);
+  PayloadPoint point{p.mass.low, Vector3<Interval>(p.com[0].low, p.com[1].low, p.com[2].low),
+                     p.tensor ? *p.tensor : Matrix3<Interval>::Zero()};
+  std::stringstream s(text);
+  std::string item;
+  while (std::getline(s, item, ',')) {
+    const auto eq = item.find('=');
+    const std::string name = item.substr(0, eq), value = eq == std::string::npos ? "" : item.substr(eq + 1);
+    const auto admissible = [&](const DecimalRange& range, const Interval& x) {
+      if (x.lower() < range.hull().lower() || x.upper() > range.hull().upper())
+        throw InputError({"--payload"}, name + "=" + value + " is outside the model's payload range");
+      return x;
+    };
+    if (name == "candidate") {
+      const Interval k = parse_number(value, "--payload");
+      if (!k.is_point() || k.lower() < 0 || k.lower() >= static_cast<double>(candidates.size()) || k.lower() != std::floor(k.lower()))
+        throw InputError({"--payload"}, "candidate=" + value + ": give an index 0.." + std::to_string(candidates.size() - 1));
+      return candidates[static_cast<std::size_t>(k.lower())];
+    } else if (name == "mass") {
+      point.mass = admissible(p.mass, parse_number(value, "--payload"));
+    } else if (name == "com_x" || name == "com_y" || name == "com_z") {
+      const int k = name.back() - 'x';
+      point.com[k] = admissible(p.com[k], parse_number(value, "--payload"));
+    } else {
+      throw InputError({"--payload"}, "'" + item + "': write candidate=N or mass=M,com_x=X,com_y=Y,com_z=Z");
+    }
+  }
+  return point;
+}
+
 int eval(const EvalArgs& a) {
-  const RobotModel robot = load_robot_model(a.model);
+  const RobotModel loaded = load_robot_model(a.model);
+  const RobotModel robot = a.payload.empty() ? loaded : at_payload(loaded, payload_point(loaded, a.payload));
   const int n = robot.nq();
   RoundingScope rounding;
   nlohmann::json j;
@@ -167,6 +205,8 @@ void register_eval(CLI::App& app, CommandRunner& runner) {
   cmd->add_option("--state", args.state, "name=value,... (unnamed coordinates: 0)");
   cmd->add_option("--velocity", args.velocity, "name=value,... (unnamed: 0)");
   cmd->add_option("--box", args.box, "name=lo:hi,... interval enclosures (unnamed: the domain)");
+  cmd->add_option("--payload", args.payload,
+                  "one admissible payload: candidate=N (as in a witness) or mass=M,com_x=X,com_y=Y,com_z=Z");
   cmd->add_flag("--json", args.json, "JSON output");
   cmd->callback([&runner] { runner = [] { return guarded([] { return eval(args); }); }; });
 }

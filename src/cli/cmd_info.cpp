@@ -26,7 +26,15 @@ int info(const std::string& path) {
     std::cout << fmt::format("{:<12} {:<8} at {:.12g}\n", l.name, "locked", l.value.midpoint());
   std::cout << "\nlink masses (kg, after merging fixed and locked links):\n";
   for (const auto& [name, mass] : m.link_masses) std::cout << fmt::format("  {:<16} {:.12g}\n", name, mass.midpoint());
-  std::cout << fmt::format("  {:<16} {:.12g}\n", "total", m.total_mass.midpoint());
+  if (m.payload) {
+    const Payload& p = *m.payload;
+    auto range = [](const DecimalRange& r) { return fmt::format("[{:.6g}, {:.6g}]", r.hull().lower(), r.hull().upper()); };
+    std::cout << fmt::format("  {:<16} {} at {}, COM in {} x {} x {} m, inertia about its COM: {}\n", "payload", range(p.mass),
+                             p.link, range(p.com[0]), range(p.com[1]), range(p.com[2]),
+                             p.tensor ? std::string("the given tensor")
+                                      : fmt::format("principal moments in [0, m * {:.6g}^2]", p.radius.midpoint()));
+  }
+  std::cout << fmt::format("  {:<16} {:.12g}{}\n", "total", m.total_mass.midpoint(), m.payload ? " (payload at its midpoint)" : "");
   std::cout << fmt::format("gravity: [{:g}, {:g}, {:g}] m/s^2\n", m.rigid.gravity[0].midpoint(),
                            m.rigid.gravity[1].midpoint(), m.rigid.gravity[2].midpoint());
   std::cout << "preload: ";

@@ -18,11 +18,22 @@ double ConstantProblem::estimate(std::span<const double> x) const {
   return to_constant(v).midpoint();
 }
 
-ConstantProblem constant_problem(const RobotModel& robot, const std::string& name, double ball_radius) {
+namespace {
+ConstantProblem rigid_body_problem(const RobotModel& robot, const std::string& name) {
   if (name == "lambda_max_H" || name == "lambda_min_H") return detail::mass_matrix_problem(robot, name);
   if (name == "max_norm_g" || name == "k_g") return detail::gravity_problem(robot, name);
   if (name == "k_C") return detail::coriolis_problem(robot);
-  if (name == "k_x") return detail::equilibrium_problem(robot);
+  return detail::equilibrium_problem(robot);
+}
+}  // namespace
+
+ConstantProblem constant_problem(const RobotModel& robot, const std::string& name, double ball_radius) {
+  for (const char* rigid : {"lambda_max_H", "lambda_min_H", "max_norm_g", "k_g", "k_C", "k_x"}) {
+    if (name != rigid) continue;
+    ConstantProblem p = rigid_body_problem(robot, name);
+    if (robot.payload && !robot.payload->is_point()) detail::witness_at_admissible_payloads(p, robot);
+    return p;
+  }
   return detail::suspension_problem(robot, name, ball_radius);  // throws for unknown names
 }
 
@@ -65,6 +76,7 @@ CertifiedConstant from_result(const std::string& name, Sense sense, const bnb::R
   c.upper = r.upper;
   for (std::size_t i = 0; i < coordinates.size() && i < r.witness.size(); ++i)
     c.witness.emplace_back(coordinates[i], r.witness[i]);
+  c.witness.insert(c.witness.end(), r.witness_parameters.begin(), r.witness_parameters.end());
   c.status = r.status;
   c.boxes = r.boxes;
   c.seconds = r.seconds;

@@ -55,12 +55,13 @@ PrincipalInertia principal_inertia(const Eigen::Matrix3d& inertia) {
 ModelTpl<double> mjcf_rigid_model(const RobotModel& robot) {
   ModelTpl<double> model = robot.rigid.cast<double>();
   for (Inertia<double>& body : model.bodies) {
-    body.mass = std::max(body.mass, kMjcfMinimumMass);
+    const Eigen::Vector3d com = centre_of_mass(body);
+    Eigen::Matrix3d about_com = rotational_about_com(body);
     // Adding a multiple of the identity raises every principal moment by the same amount and
     // keeps the tensor physical (A + B >= C only gets easier).
-    const double smallest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(body.rotational).eigenvalues()[0];
-    if (smallest < kMjcfMinimumInertia)
-      body.rotational += Eigen::Matrix3d::Identity() * (kMjcfMinimumInertia - smallest);
+    const double smallest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(about_com).eigenvalues()[0];
+    if (smallest < kMjcfMinimumInertia) about_com += Eigen::Matrix3d::Identity() * (kMjcfMinimumInertia - smallest);
+    body = inertia_from_com(std::max(body.mass, kMjcfMinimumMass), com, about_com);
   }
   return model;
 }
@@ -90,14 +91,14 @@ std::string export_mjcf(const RobotModel& robot) {
     const auto& body = model.bodies[i];
     const std::string indent(2 * depth, ' ');
     const Eigen::Quaterniond rotation(joint.placement.rotation);
-    const PrincipalInertia inertia = principal_inertia(body.rotational);
+    const PrincipalInertia inertia = principal_inertia(rotational_about_com(body));
     xml += fmt::format("{}<body name=\"{}\" pos=\"{}\" quat=\"{}\">\n", indent, xml_escaped(joint.name),
                        vector_text(joint.placement.translation),
                        numbers({rotation.w(), rotation.x(), rotation.y(), rotation.z()}));
     xml += fmt::format("{}  <joint name=\"{}\" type=\"{}\" axis=\"{}\"/>\n", indent, xml_escaped(joint.name),
                        joint.type == JointType::kPrismatic ? "slide" : "hinge", vector_text(joint.axis));
     xml += fmt::format("{}  <inertial pos=\"{}\" quat=\"{}\" mass=\"{:.17g}\" diaginertia=\"{}\"/>\n", indent,
-                       vector_text(body.com),
+                       vector_text(centre_of_mass(body)),
                        numbers({inertia.axes.w(), inertia.axes.x(), inertia.axes.y(), inertia.axes.z()}), body.mass,
                        vector_text(inertia.moments));
     for (int k = i + 1; k < model.nq(); ++k)

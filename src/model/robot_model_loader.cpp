@@ -14,22 +14,6 @@
 namespace fbv {
 namespace {
 
-// Merges `child` (expressed in the body frame by `where`) into `body`: masses add, the COM is
-// the mass-weighted mean, rotational inertias are moved to the new COM (parallel axis).
-void merge_inertia(Inertia<Interval>& body, const Inertia<Interval>& child, const Placement<Interval>& where) {
-  const Vector3<Interval> c2 = where.rotation * child.com + where.translation;
-  const Matrix3<Interval> i2 = where.rotation * child.rotational * where.rotation.transpose();
-  const Interval m = body.mass + child.mass;
-  if (m.upper() == 0.0) return;  // two massless bodies
-  const Vector3<Interval> c = (body.com * body.mass + c2 * child.mass) / m;
-  auto shifted = [](const Matrix3<Interval>& i_com, const Interval& mass, const Vector3<Interval>& d) {
-    return Matrix3<Interval>(i_com + (Matrix3<Interval>::Identity() * d.squaredNorm() - d * d.transpose()) * mass);
-  };
-  body.rotational = shifted(body.rotational, body.mass, body.com - c) + shifted(i2, child.mass, c2 - c);
-  body.com = c;
-  body.mass = m;
-}
-
 Placement<Interval> compose(const Placement<Interval>& a, const Placement<Interval>& b) {
   return {a.rotation * b.rotation, a.rotation * b.translation + a.translation};
 }
@@ -56,7 +40,7 @@ class Loader {
     const YAML::Node& root = in_.root();
     in_.require_map(root, "model file");
     in_.allow_keys(root, {"urdf", "passive", "active", "locked", "gravity", "preload", "suspension",
-                          "parameters", "name"});
+                          "parameters", "name", "link_override", "payload"});
     model_.model_file = in_.file();
     model_.input_files.push_back(in_.file());
     const std::filesystem::path urdf_path = in_.relative_path(in_.require(root, "urdf"));
@@ -71,7 +55,10 @@ class Loader {
     read_locked(root["locked"]);
     check_every_moving_joint_is_declared(root["active"]);
     model_.rigid.gravity = in_.vector3(in_.require(root, "gravity"), "gravity");
+    read_link_overrides(root["link_override"]);
+    read_payload(root["payload"]);
     build_tree();
+    place_payload(root["payload"]);
     read_preload(root["preload"]);
     read_suspension(root["suspension"]);
     return std::move(model_);
@@ -208,7 +195,11 @@ class Loader {
   void attach_link(const std::string& link, int body, const Placement<Interval>& in_body) {
     const UrdfLink& l = urdf_.links.at(link);
     model_.link_masses[link] = l.inertia.mass;
-    if (body >= 0) merge_inertia(model_.rigid.bodies[body], l.inertia, in_body);
+    if (body >= 0) model_.rigid.bodies[body] += act(in_body, l.inertia);
+    if (model_.payload && model_.payload->link == link) {
+      model_.payload->body = body;
+      model_.payload->in_body = in_body;
+    }
     for (const UrdfJoint* j : urdf_.children_of(link)) {
       const Placement<Interval> joint_frame = compose(in_body, j->origin);
       const int coordinate = model_.coordinate_index(j->name);
@@ -229,6 +220,95 @@ class Loader {
         attach_link(j->child, body, joint_frame);  // fixed
       }
     }
+  }
+
+  // `link_override: {LINK: {mass, com, inertia}}` replaces a URDF link's inertial data (e.g. a
+  // variant of the last link carrying a known payload, as the original authors gave it).
+  void read_link_overrides(const YAML::Node& node) {
+    if (!node) return;
+    in_.require_map(node, "link_override");
+    for (const auto& kv : node) {
+      const std::string name = in_.text(kv.first);
+      auto it = urdf_.links.find(name);
+      if (it == urdf_.links.end()) throw in_.error(kv.first, "no link '" + name + "' in " + urdf_.file.string() + link_list());
+      const YAML::Node& o = kv.second;
+      in_.require_map(o, "link_override");
+      in_.allow_keys(o, {"mass", "com", "inertia"});
+      const Interval mass = in_.number(in_.require(o, "mass"), "mass");
+      if (mass.lower() < 0.0) throw in_.error(o["mass"], "negative mass: masses must be >= 0");
+      const Vector3<Interval> com = in_.vector3(in_.require(o, "com"), "com");
+      const YAML::Node inertia = in_.require(o, "inertia");
+      in_.require_map(inertia, "inertia");
+      in_.allow_keys(inertia, {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"});
+      RoundingScope rounding;
+      it->second.inertia = inertia_from_com(mass, com, read_tensor(inertia));
+    }
+  }
+
+  // A rotational inertia about a COM, URDF-style entries (off-diagonal ones default to 0).
+  Matrix3<Interval> read_tensor(const YAML::Node& node) const {
+    auto entry = [&](const char* key, bool required) {
+      if (!node[key]) {
+        if (required) throw in_.error(node, std::string("missing `") + key + "`: give ixx, iyy, izz (and ixy, ixz, iyz)");
+        return Interval(0.0);
+      }
+      return in_.number(node[key], key);
+    };
+    const Interval ixx = entry("ixx", true), iyy = entry("iyy", true), izz = entry("izz", true);
+    const Interval ixy = entry("ixy", false), ixz = entry("ixz", false), iyz = entry("iyz", false);
+    Matrix3<Interval> t;
+    t << ixx, ixy, ixz, ixy, iyy, iyz, ixz, iyz, izz;
+    if (const auto smallest = negative_principal_moment(t))
+      throw in_.error(node, "inertia tensor is not positive semi-definite (smallest eigenvalue " + std::to_string(*smallest) +
+                                "): check the signs of ixy, ixz, iyz");
+    return t;
+  }
+
+  // A number (a point range) or `[lo, hi]`, keeping the enclosures of both decimal ends.
+  DecimalRange decimal_range(const YAML::Node& node, const std::string& what) const {
+    if (!node.IsSequence()) {
+      const Interval x = in_.number(node, what);
+      return {x, x};
+    }
+    if (node.size() != 2) throw in_.error(node, what + " must be a number or `[lo, hi]`");
+    const DecimalRange r{in_.number(node[0], what), in_.number(node[1], what)};
+    if (r.low.lower() > r.high.upper()) throw in_.error(node, what + " is empty: lo > hi");
+    return r;
+  }
+
+  // `payload: {link, mass, com, inertia}`; its body and placement are known once the tree is built.
+  void read_payload(const YAML::Node& node) {
+    if (!node) return;
+    in_.require_map(node, "payload");
+    in_.allow_keys(node, {"link", "mass", "com", "inertia"});
+    Payload p;
+    p.link = in_.text(in_.require(node, "link"));
+    if (!urdf_.links.count(p.link)) throw in_.error(node["link"], "no link '" + p.link + "' in " + urdf_.file.string() + link_list());
+    p.mass = decimal_range(in_.require(node, "mass"), "payload mass");
+    if (p.mass.low.lower() < 0.0) throw in_.error(node["mass"], "negative payload mass: masses must be >= 0");
+    const YAML::Node com = in_.require(node, "com");
+    if (!com.IsSequence() || com.size() != 3)
+      throw in_.error(com, "payload com must be three entries [x, y, z], each a number or `[lo, hi]` (m, link frame)");
+    for (int k = 0; k < 3; ++k) p.com[k] = decimal_range(com[k], "payload com");
+    const YAML::Node inertia = in_.require(node, "inertia");
+    in_.require_map(inertia, "payload inertia");
+    if (inertia["radius"]) {
+      in_.allow_keys(inertia, {"radius"});
+      p.radius = in_.number(inertia["radius"], "payload radius");
+      if (p.radius.lower() < 0.0) throw in_.error(inertia["radius"], "negative radius: give the payload's extent, >= 0 m");
+    } else {
+      in_.allow_keys(inertia, {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"});
+      p.tensor = read_tensor(inertia);
+    }
+    model_.payload = p;
+  }
+
+  void place_payload(const YAML::Node& node) {
+    if (!model_.payload) return;
+    if (model_.payload->body < 0)
+      throw in_.error(node["link"], "link '" + model_.payload->link + "' is fixed to the world: a payload there moves nothing");
+    model_.payload->unloaded = model_.rigid.bodies[model_.payload->body];
+    model_ = with_payload(model_, *model_.payload);
   }
 
   // The preload cancels the constant weight term of translational passive coordinates that
@@ -354,6 +434,12 @@ class Loader {
     return out;
   }
 
+  std::string link_list() const {
+    std::string s = " (its links:";
+    for (const auto& [name, link] : urdf_.links) s += " " + name;
+    return s + ")";
+  }
+
   std::string joint_list() const {
     std::string s = " (its joints:";
     for (const auto& j : urdf_.joints) s += " " + j.name;
@@ -381,5 +467,12 @@ int RobotModel::coordinate_index(const std::string& n) const {
 }
 
 RobotModel load_robot_model(const std::filesystem::path& model_file) { return Loader(model_file).load(); }
+
+RobotModel with_passive_domain_scaled(const RobotModel& robot, double s) {
+  RobotModel r = robot;
+  RoundingScope rounding;
+  for (int i = 0; i < r.n_passive; ++i) r.coordinates[i].range = r.coordinates[i].range * Interval(s);
+  return r;
+}
 
 }  // namespace fbv

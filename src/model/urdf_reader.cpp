@@ -104,37 +104,27 @@ std::string expanded_urdf_name(const std::filesystem::path& file) {
 }
 
 Inertia<Interval> inertia_of(const XmlContext& ctx, const TiXmlElement* link, const std::string& name) {
-  Inertia<Interval> in;
   const TiXmlElement* inertial = link->FirstChildElement("inertial");
-  if (!inertial) return in;
+  if (!inertial) return {};
   const TiXmlElement* mass = inertial->FirstChildElement("mass");
   const TiXmlElement* tensor = inertial->FirstChildElement("inertia");
   if (!mass || !tensor)
     throw InputError(ctx.at(inertial, "link " + name),
                      "<inertial> needs both <mass value=...> and <inertia ixx=... izz=...>");
-  in.mass = decimal_attribute(ctx, mass, "value", "");
-  if (certainly_lt(in.mass, Interval(0.0)))
+  const Interval m = decimal_attribute(ctx, mass, "value", "");
+  if (certainly_lt(m, Interval(0.0)))
     throw InputError(ctx.at(mass, "link " + name), "negative mass: masses must be >= 0");
   Matrix3<Interval> i_local;
   const Interval ixx = decimal_attribute(ctx, tensor, "ixx", "0"), iyy = decimal_attribute(ctx, tensor, "iyy", "0"),
                  izz = decimal_attribute(ctx, tensor, "izz", "0"), ixy = decimal_attribute(ctx, tensor, "ixy", "0"),
                  ixz = decimal_attribute(ctx, tensor, "ixz", "0"), iyz = decimal_attribute(ctx, tensor, "iyz", "0");
   i_local << ixx, ixy, ixz, ixy, iyy, iyz, ixz, iyz, izz;
-  // A physical inertia tensor is positive semi-definite (and satisfies the triangle inequality,
-  // which PSD with these principal moments implies for point masses only; PSD is what the
-  // dynamics needs for a positive-definite H).
-  Eigen::Matrix3d mid;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) mid(r, c) = i_local(r, c).midpoint();
-  const double smallest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(mid).eigenvalues()[0];
-  if (smallest < -1e-12 * std::max(1.0, mid.cwiseAbs().maxCoeff()))
+  if (const auto smallest = negative_principal_moment(i_local))
     throw InputError(ctx.at(tensor, "link " + name),
                      "inertia tensor is not positive semi-definite (smallest eigenvalue " +
-                         std::to_string(smallest) + "): check the signs of ixy, ixz, iyz");
+                         std::to_string(*smallest) + "): check the signs of ixy, ixz, iyz");
   const Placement<Interval> o = origin_of(ctx, inertial);
-  in.com = o.translation;
-  in.rotational = o.rotation * i_local * o.rotation.transpose();
-  return in;
+  return inertia_from_com(m, o.translation, Matrix3<Interval>(o.rotation * i_local * o.rotation.transpose()));
 }
 
 std::string read_text(const std::filesystem::path& file) {
@@ -146,6 +136,18 @@ std::string read_text(const std::filesystem::path& file) {
 }
 
 }  // namespace
+
+std::optional<double> negative_principal_moment(const Matrix3<Interval>& tensor) {
+  // A physical inertia tensor is positive semi-definite (and satisfies the triangle inequality,
+  // which PSD with these principal moments implies for point masses only; PSD is what the
+  // dynamics needs for a positive-definite H).
+  Eigen::Matrix3d mid;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) mid(r, c) = tensor(r, c).midpoint();
+  const double smallest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(mid).eigenvalues()[0];
+  if (smallest < -1e-12 * std::max(1.0, mid.cwiseAbs().maxCoeff())) return smallest;
+  return std::nullopt;
+}
 
 Matrix3<Interval> rotation_from_rpy(const Interval& roll, const Interval& pitch, const Interval& yaw) {
   const SinCos r = sincos(roll), p = sincos(pitch), y = sincos(yaw);

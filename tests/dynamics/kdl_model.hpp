@@ -28,9 +28,9 @@ inline KDL::Segment to_kdl_segment(const ModelTpl<double>& model, int i) {
   const KDL::Joint kdl_joint(
       joint.name, to_kdl(joint.placement.translation), to_kdl(r0 * joint.axis),
       joint.type == JointType::kPrismatic ? KDL::Joint::TransAxis : KDL::Joint::RotAxis);
-  const Eigen::Matrix3d& i_c = body.rotational;
+  const Eigen::Matrix3d i_c = rotational_about_com(body);
   const KDL::RigidBodyInertia inertia(
-      body.mass, to_kdl(body.com),
+      body.mass, to_kdl(centre_of_mass(body)),
       KDL::RotationalInertia(i_c(0, 0), i_c(1, 1), i_c(2, 2), i_c(0, 1), i_c(0, 2), i_c(1, 2)));
   return KDL::Segment(segment_name(i), kdl_joint, tip, inertia);
 }

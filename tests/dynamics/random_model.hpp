@@ -96,16 +96,13 @@ class RandomModelGenerator {
 
   // Principal moments obeying the triangle inequality, as a physical body's do.
   Inertia<Interval> body() {
-    Inertia<Interval> b;
     const double mass = uniform(0.2, 3.0);
     Eigen::Vector3d principal;
     do principal = Eigen::Vector3d(uniform(0.005, 0.1), uniform(0.005, 0.1), uniform(0.005, 0.1));
     while (2.0 * principal.maxCoeff() > principal.sum());
     const Eigen::Matrix3d frame = rotation();
-    b.mass = enclose(mass);
-    b.com = enclose(Eigen::Vector3d(vector(3, 0.2)));
-    b.rotational = enclose(Eigen::Matrix3d(frame * principal.asDiagonal() * frame.transpose()));
-    return b;
+    return inertia_from_com(enclose(mass), enclose(Eigen::Vector3d(vector(3, 0.2))),
+                            enclose(Eigen::Matrix3d(frame * principal.asDiagonal() * frame.transpose())));
   }
 
   Interval enclose(double c) {

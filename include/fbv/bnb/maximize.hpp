@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "fbv/bnb/box.hpp"
@@ -35,6 +36,8 @@ struct Witness {
   std::vector<double> point;
   Interval value;
   bool valid;
+  // Whatever else the value was evaluated at (e.g. which admissible payload), to be recorded.
+  std::vector<std::pair<std::string, double>> parameters = {};
 };
 
 class Objective {
@@ -81,6 +84,7 @@ struct Result {
   double lower = 0;               // f(witness) >= lower (rigorous)
   double upper = 0;               // f(x) <= upper for every x in the domain (rigorous)
   std::vector<double> witness;
+  std::vector<std::pair<std::string, double>> witness_parameters;  // Witness::parameters
   Status status = Status::kGapReached;
   std::size_t boxes = 0;          // boxes evaluated
   double seconds = 0;

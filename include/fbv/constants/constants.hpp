@@ -119,6 +119,10 @@ ConstantProblem gravity_problem(const RobotModel& robot, const std::string& name
 ConstantProblem coriolis_problem(const RobotModel& robot);
 ConstantProblem equilibrium_problem(const RobotModel& robot);
 ConstantProblem suspension_problem(const RobotModel& robot, const std::string& name, double ball_radius);
+// For a robot with a payload range: the objective keeps its enclosure over every payload, and its
+// witnesses are evaluated at the best of the admissible candidates (payload_candidates), recorded
+// as "payload.*" witness entries (src/constants/payload_witness.cpp).
+void witness_at_admissible_payloads(ConstantProblem& problem, const RobotModel& robot);
 }  // namespace detail
 
 }  // namespace fbv

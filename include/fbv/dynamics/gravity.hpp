@@ -24,7 +24,7 @@ const VectorX<S>& gravity_vector(const ModelTpl<M>& model, DataTpl<S>& data, con
         data.liMi[i].rotation.transpose() * (parent < 0 ? gravity : data.gravity_in_body[parent]);
     const auto& body = model.bodies[i];
     data.subtree_mass[i] = lift<S>(body.mass);
-    data.subtree_first_moment[i] = lift<S>(Vector3<M>(body.com * body.mass));
+    data.subtree_first_moment[i] = lift<S>(body.first_moment);
   }
   for (int i = n - 1; i >= 0; --i) {
     const auto& joint = model.joints[i];

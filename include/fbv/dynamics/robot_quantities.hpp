@@ -1,7 +1,7 @@
 // The quantities of the paper evaluated for a RobotModel, generic over the scalar: the model's
 // constants are lifted to S (Interval enclosures; for S = double, pass the midpoint model).
 //   mass_matrix_of        H(x)
-//   effective_gravity     g_eff(x) = dP_g/dx minus the weight terms the spring preload cancels
+//   effective_gravity     g_eff(x) = dP_g/dx minus the weight terms the spring preload cancels (0)
 //   suspension_stiffness  K_s(x_p), suspension_damping B_s(x_p) (as written, not symmetrised)
 #pragma once
 
@@ -25,9 +25,10 @@ VectorX<S> effective_gravity(const RobotModel& robot, const ModelTpl<M>& rigid,
                              const VectorX<S>& x) {
   DataTpl<S> data(rigid);
   VectorX<S> g = gravity_vector(rigid, data, x);
-  for (std::size_t k = 0; k < robot.weight_cancelled.size(); ++k) {
-    g[robot.weight_cancelled[k]] -= scalar_cast<S>(robot.cancelled_weight[k]);
-  }
+  // The loader admits only coordinates whose raw entry is the constant total weight along their
+  // axis, which the preload cancels: the effective entry is exactly 0. Subtracting the two
+  // enclosures instead would leave their widths, which an uncertain payload mass makes large.
+  for (const int k : robot.weight_cancelled) g[k] = S(0.0);
   return g;
 }
 

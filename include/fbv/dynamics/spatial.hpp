@@ -112,51 +112,15 @@ Force<S> cross(const Motion<S>& v, const Force<S>& f) {
   return {v.angular.cross(f.angular) + v.linear.cross(f.linear), v.angular.cross(f.linear)};
 }
 
-// Rigid-body inertia about the frame origin: mass m, first moment h = m c, rotational inertia
-// about the origin. Unlike (mass, com, inertia about com), it adds up over bodies without a
-// division by the mass, which matters for composite inertias on intervals.
+// Rigid-body inertia about the frame origin (mass, first moment, rotational inertia about the
+// origin): the model's Inertia, see fbv/model/rigid_body_model.hpp for its algebra (+=, act).
 template <class S>
-struct SpatialInertia {
-  S mass = S(0.0);
-  Vector3<S> first_moment = Vector3<S>::Zero();
-  Matrix3<S> rotational = Matrix3<S>::Zero();
-};
+using SpatialInertia = Inertia<S>;
 
-namespace detail {
-// What a rotational inertia about origin O gains when taken about a new origin at which O
-// sits at t: [t]×ᵀ[h]× + [h']×ᵀ[t]×, with h the first moment about O and h' = h + m t the one
-// about the new origin. Written entry by entry, each entry using each component of h at most
-// twice.
-template <class S>
-Matrix3<S> parallel_axis_shift(const Vector3<S>& t, const Vector3<S>& h,
-                               const Vector3<S>& shifted_h) {
-  Matrix3<S> r;
-  for (int i = 0; i < 3; ++i) {
-    const int j = (i + 1) % 3, k = (i + 2) % 3;
-    r(i, i) = t[j] * (h[j] + shifted_h[j]) + t[k] * (h[k] + shifted_h[k]);
-  }
-  for (int i = 0; i < 3; ++i)
-    for (int j = i + 1; j < 3; ++j) r(i, j) = r(j, i) = -(t[j] * shifted_h[i] + t[i] * h[j]);
-  return r;
-}
-}  // namespace detail
-
-template <class S>
-SpatialInertia<S>& operator+=(SpatialInertia<S>& x, const SpatialInertia<S>& y) {
-  x.mass += y.mass;
-  x.first_moment += y.first_moment;
-  x.rotational += y.rotational;
-  return x;
-}
-
-// The spatial inertia of a model body in its own frame (computed in the model's scalar: for a
-// Dual S, constants need no gradient arithmetic).
+// The spatial inertia of a model body in its own frame, as a constant of scalar S.
 template <class S, class M>
 SpatialInertia<S> spatial_inertia(const Inertia<M>& body) {
-  const Vector3<M> first_moment = body.com * body.mass;
-  const Matrix3<M> rotational =
-      body.rotational + detail::parallel_axis_shift<M>(body.com, Vector3<M>::Zero(), first_moment);
-  return {lift<S>(body.mass), lift<S>(first_moment), lift<S>(rotational)};
+  return {lift<S>(body.mass), lift<S>(body.first_moment), lift<S>(body.rotational)};
 }
 
 // Momentum I v of a body moving with velocity v.
@@ -164,22 +128,6 @@ template <class S>
 Force<S> operator*(const SpatialInertia<S>& inertia, const Motion<S>& v) {
   return {inertia.rotational * v.angular + inertia.first_moment.cross(v.linear),
           v.linear * inertia.mass - inertia.first_moment.cross(v.angular)};
-}
-
-// An inertia given in the child frame of m, expressed in its parent frame.
-template <class S>
-SpatialInertia<S> act(const Placement<S>& m, const SpatialInertia<S>& inertia) {
-  const Matrix3<S>& rotation = m.rotation;
-  SpatialInertia<S> r;
-  r.mass = inertia.mass;
-  const Vector3<S> rotated_h = rotation * inertia.first_moment;
-  r.first_moment = rotated_h + m.translation * inertia.mass;
-  const Matrix3<S> rotation_inertia = rotation * inertia.rotational;
-  for (int i = 0; i < 3; ++i)
-    for (int j = i; j < 3; ++j)
-      r.rotational(i, j) = r.rotational(j, i) = rotation_inertia.row(i).dot(rotation.row(j));
-  r.rotational += detail::parallel_axis_shift<S>(m.translation, rotated_h, r.first_moment);
-  return r;
 }
 
 // ---- joints ---------------------------------------------------------------------------------

@@ -10,6 +10,7 @@
 
 #include "fbv/core/interval.hpp"
 #include "fbv/model/expression.hpp"
+#include "fbv/model/payload.hpp"
 #include "fbv/model/rigid_body_model.hpp"
 
 namespace fbv {
@@ -69,6 +70,7 @@ struct RobotModel {
   int n_active = 0;
   std::vector<LockedJoint> locked;
   std::map<std::string, Interval> link_masses;  // after merging fixed/locked links, by URDF link
+  std::optional<Payload> payload;               // included in `rigid` and total_mass
   Interval total_mass;
 
   // Coordinates whose constant weight term the spring preload cancels (METHOD.md, "Preload"):
@@ -87,5 +89,13 @@ struct RobotModel {
 
 // Reads a model file. Throws InputError (file, line, what to do) on any problem with the input.
 RobotModel load_robot_model(const std::filesystem::path& model_file);
+
+// The robot carrying `payload` instead of its own (same link and placement; e.g. a smaller mass
+// range, or one admissible payload as a point range).
+RobotModel with_payload(const RobotModel& robot, const Payload& payload);
+// The robot carrying exactly one admissible payload of its payload range.
+RobotModel at_payload(const RobotModel& robot, const PayloadPoint& point);
+// The robot on a passive domain scaled by s about the rest point x_p = 0 (active ranges kept).
+RobotModel with_passive_domain_scaled(const RobotModel& robot, double s);
 
 }  // namespace fbv

@@ -47,6 +47,10 @@ struct UrdfRobot {
 // definite inertia, numbers that are not finite decimals.
 UrdfRobot read_urdf(const std::filesystem::path& file);
 
+// The smallest principal moment of an inertia tensor (at its midpoint) when it is negative beyond
+// the rounding of its decimals, i.e. when the tensor is not physical; nothing otherwise.
+std::optional<double> negative_principal_moment(const Matrix3<Interval>& tensor);
+
 // Rotation matrix of URDF roll-pitch-yaw angles: Rz(yaw) * Ry(pitch) * Rx(roll).
 Matrix3<Interval> rotation_from_rpy(const Interval& roll, const Interval& pitch, const Interval& yaw);
 // Rotation by `angle` about the unit `axis` (Rodrigues).
