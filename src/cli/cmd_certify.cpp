@@ -10,6 +10,7 @@
 #include "cli/commands.hpp"
 #include "fbv/certify/certificate.hpp"
 #include "fbv/certify/conditions.hpp"
+#include "fbv/certify/sweep.hpp"
 #include "fbv/exit_codes.hpp"
 #include "fbv/io/constants_json.hpp"
 #include "fbv/io/input_error.hpp"
@@ -26,32 +27,6 @@ struct CertifyArgs {
   double tolerance = 0;  // of the sweeps; 0: 1% of the range searched
   double sweep_max = 1;  // --sweep-domain searches s in (0, sweep_max]
 };
-
-// The verdict on one robot and gains, with what it rests on.
-struct Outcome {
-  ConstantsReport report;
-  double alpha = 1;
-  bool alpha_chosen = false;
-  Interval alpha_enclosure;
-  std::vector<ConditionResult> conditions;
-  Verdict verdict = Verdict::kInconclusive;
-};
-
-Outcome decide(const RobotModel& robot, const Gains& gains, const CertifyArgs& a) {
-  Outcome o;
-  o.report = compute_constants(robot, constants_options(a.gap, a.time_limit, a.threads, !a.quiet && !a.json));
-  const ConditionConstants constants = condition_constants(o.report);
-  if (gains.alpha) {
-    o.alpha = gains.alpha->midpoint();
-  } else {
-    o.alpha = choose_alpha(constants, gains).value_or(1.0);
-    o.alpha_chosen = true;
-  }
-  o.alpha_enclosure = gains.alpha ? *gains.alpha : Interval(o.alpha);
-  o.conditions = evaluate_conditions(constants, gains, o.alpha_enclosure);
-  o.verdict = verdict_of(o.conditions);
-  return o;
-}
 
 nlohmann::json interval_json(const Interval& x) { return nlohmann::json::array({x.lower(), x.upper()}); }
 
@@ -110,75 +85,53 @@ void print_screen(Verdict verdict, double alpha, bool chosen, const std::vector<
   std::cout << "\nValues are the conservative sides of certified enclosures (margin > 0 proves the condition).\n";
 }
 
-// The conditions that keep a verdict from being CERTIFIED, e.g. "(46) violated".
-std::string limiting_conditions(const std::vector<ConditionResult>& conditions) {
-  std::string out;
-  for (const auto& c : conditions)
-    if (c.decides && c.truth != Truth::kHolds)
-      out += fmt::format("{}({}) {}, margin {:.4g}", out.empty() ? "" : "; ", c.id, to_string(c.truth),
-                         c.truth == Truth::kViolated ? c.margin.upper() : c.margin.lower());
-  return out;
-}
+ConstantsOptions options_of(const CertifyArgs& a) { return constants_options(a.gap, a.time_limit, a.threads, !a.quiet && !a.json); }
 
-// --max-payload (bisection on the payload mass's upper end, from its lower end to the declared
-// one) and --sweep-domain (bisection on a factor s scaling the passive box about the rest point,
-// in (0, --sweep-max]): the largest value at which the gains certify. Each step recomputes the
-// constants. A larger range contains a smaller one, so the verdict is monotone in the exact
-// constants; with a finite budget a step may come out inconclusive, and counts as a failure.
+// --max-payload (the payload mass range's upper end, from its lower end to the declared one) and
+// --sweep-domain (a factor s on the passive box about the rest point, in (0, --sweep-max]).
 int sweep(const RobotModel& robot, const Gains& gains, const CertifyArgs& a) {
   if (a.max_payload && a.sweep_domain) throw InputError({"--max-payload"}, "give --max-payload or --sweep-domain, not both");
   if (a.max_payload && (!robot.payload || robot.payload->mass.is_point()))
     throw InputError({robot.model_file.string()}, "--max-payload needs a `payload:` block with a mass range [lo, hi]");
   const std::string what = a.max_payload ? "payload mass upper end (kg)" : "passive domain scale s";
-  double lo = a.max_payload ? robot.payload->mass.low.upper() : 0.0;
-  double hi = a.max_payload ? robot.payload->mass.high.lower() : a.sweep_max;
-  const double tolerance = a.tolerance > 0 ? a.tolerance : 0.01 * (hi - lo);
-  auto robot_at = [&](double x) {
-    if (a.sweep_domain) return with_passive_domain_scaled(robot, x);
-    Payload p = *robot.payload;
-    p.mass.high = Interval(x);
-    return with_payload(robot, p);
-  };
-  std::optional<double> certified;
-  std::string limits;
-  nlohmann::json steps = nlohmann::json::array();
+  const double lo = a.max_payload ? robot.payload->mass.low.upper() : 0.0;
+  const double hi = a.max_payload ? robot.payload->mass.high.lower() : a.sweep_max;
   const auto start = std::chrono::steady_clock::now();
-  auto step = [&](double x) {
+  const SweepResult r = largest_certified(lo, hi, a.tolerance > 0 ? a.tolerance : 0.01 * (hi - lo), [&](double x) {
     const auto t0 = std::chrono::steady_clock::now();
-    const Outcome o = decide(robot_at(x), gains, a);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const bool ok = o.verdict == Verdict::kCertified;
-    if (!a.json) std::cout << fmt::format("{} = {:<10.6g} {:<14} ({:.0f} s){}\n", what, x, to_string(o.verdict), seconds,
-                                          ok ? "" : "  " + limiting_conditions(o.conditions));
-    steps.push_back({{"value", x}, {"verdict", to_string(o.verdict)}, {"seconds", seconds}, {"limited_by", limiting_conditions(o.conditions)}});
-    if (ok) certified = x;
-    else limits = limiting_conditions(o.conditions);
-    return ok;
-  };
-  if (!step(hi)) {
-    double fail = hi;
-    while (fail - lo > tolerance) {
-      const double mid = 0.5 * (lo + fail);
-      (step(mid) ? lo : fail) = mid;
-    }
-    hi = fail;
-  }
+    const RobotModel at = a.max_payload ? with_payload_mass_up_to(robot, x) : with_passive_domain_scaled(robot, x);
+    const GainsVerdict v = certify_gains(at, gains, options_of(a));
+    const SweepStep s{x, v.verdict, limiting_conditions(v.conditions),
+                      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()};
+    if (!a.json)
+      std::cout << fmt::format("{} = {:<10.6g} {:<14} ({:.0f} s)  {}\n", what, x, to_string(s.verdict), s.seconds, s.limited_by)
+                << std::flush;
+    return s;
+  });
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::string limits;  // at the smallest value that failed
+  for (const auto& s : r.steps)
+    if (s.verdict != Verdict::kCertified && s.value == r.first_failing) limits = s.limited_by;
   if (a.json) {
-    std::cout << nlohmann::json{{"sweep", a.max_payload ? "max_payload" : "domain"}, {"certified", certified ? nlohmann::json(*certified) : nlohmann::json()},
-                                {"first_failing", certified && *certified == hi ? nlohmann::json() : nlohmann::json(hi)},
+    nlohmann::json steps = nlohmann::json::array();
+    for (const auto& s : r.steps)
+      steps.push_back({{"value", s.value}, {"verdict", to_string(s.verdict)}, {"seconds", s.seconds}, {"limited_by", s.limited_by}});
+    const bool all = r.certified && *r.certified == hi;
+    std::cout << nlohmann::json{{"sweep", a.max_payload ? "max_payload" : "domain"},
+                                {"certified", r.certified ? nlohmann::json(*r.certified) : nlohmann::json()},
+                                {"first_failing", all ? nlohmann::json() : nlohmann::json(r.first_failing)},
                                 {"limited_by", limits}, {"steps", steps}, {"seconds", seconds}}
                      .dump(2)
               << "\n";
-  } else if (!certified) {
-    std::cout << fmt::format("\nNo tested {} certifies (down to {:.6g}); limited by {}. {:.0f} s.\n", what, lo, limits, seconds);
-  } else if (*certified == hi) {
+  } else if (!r.certified) {
+    std::cout << fmt::format("\nNo tested {} certifies (down to {:.6g}); limited by {}. {:.0f} s.\n", what, r.first_failing, limits, seconds);
+  } else if (*r.certified == hi) {
     std::cout << fmt::format("\nCERTIFIED over the whole range searched: {} = {:.6g}. {:.0f} s.\n", what, hi, seconds);
   } else {
-    std::cout << fmt::format("\nLargest certified {}: {:.6g} (not certified at {:.6g}: {}). {:.0f} s.\n", what, *certified, hi,
-                             limits, seconds);
+    std::cout << fmt::format("\nLargest certified {}: {:.6g} (not certified at {:.6g}: {}). {:.0f} s.\n", what, *r.certified,
+                             r.first_failing, limits, seconds);
   }
-  return certified ? exit_code::kSuccess : exit_code::kNotCertified;
+  return r.certified ? exit_code::kSuccess : exit_code::kNotCertified;
 }
 
 int certify(const CertifyArgs& a) {
@@ -194,7 +147,7 @@ int certify(const CertifyArgs& a) {
   if (robot.n_passive == 0)
     throw InputError({model_path.string()}, "the model has no passive coordinates: conditions (48)-(50) need a suspension");
   if (a.max_payload || a.sweep_domain) return sweep(robot, gains, a);
-  const Outcome o = decide(robot, gains, a);
+  const GainsVerdict o = certify_gains(robot, gains, options_of(a));
   const nlohmann::json j = result_json(o.verdict, o.alpha, o.alpha_chosen, o.conditions, o.report, gains);
   if (!a.json_out.empty()) std::ofstream(a.json_out) << j.dump(2) << "\n";
   if (!a.cert.empty())

@@ -82,6 +82,7 @@ std::vector<PayloadPoint> payload_candidates(const Payload& p) {
 
 std::vector<std::pair<std::string, double>> witness_entries(const std::vector<PayloadPoint>& candidates, int index) {
   const PayloadPoint& c = candidates.at(index);
+  RoundingScope rounding;  // the same doubles whichever mode the caller is in
   return {{"payload.candidate", index},
           {"payload.mass", c.mass.midpoint()},
           {"payload.com_x", c.com[0].midpoint()},

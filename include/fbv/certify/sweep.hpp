@@ -1,0 +1,51 @@
+// The verdict on a gains file as a function of one model parameter: the largest payload mass
+// (`certify --max-payload`) or passive-domain scale (`certify --sweep-domain`) for which the gains
+// stay certified, by bisection, each step recomputing every constant.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fbv/certify/conditions.hpp"
+
+namespace fbv {
+
+// The verdict on one robot and gains, with what it rests on (alpha from the gains file, or
+// chosen by choose_alpha when it gives none).
+struct GainsVerdict {
+  ConstantsReport report;
+  double alpha = 1;
+  bool alpha_chosen = false;
+  Interval alpha_enclosure;
+  std::vector<ConditionResult> conditions;
+  Verdict verdict = Verdict::kInconclusive;
+};
+GainsVerdict certify_gains(const RobotModel& robot, const Gains& gains, const ConstantsOptions& options);
+
+// The deciding conditions that do not hold, e.g. "(46) violated, margin -26.6".
+std::string limiting_conditions(const std::vector<ConditionResult>& conditions);
+
+struct SweepStep {
+  double value = 0;
+  Verdict verdict = Verdict::kInconclusive;
+  std::string limited_by;  // limiting_conditions at this value
+  double seconds = 0;
+};
+
+struct SweepResult {
+  std::optional<double> certified;  // the largest value tested that certified
+  double first_failing = 0;         // the smallest value tested that did not (= hi if all did)
+  std::vector<SweepStep> steps;     // in the order tested
+};
+
+// Tests hi, then bisects [lo, hi] until the bracket is at most `tolerance` wide. It assumes what
+// holds for exact constants: certified at x implies certified below x (a smaller range is
+// contained in a larger one). lo itself is not tested: if no step certifies, nothing is claimed.
+SweepResult largest_certified(double lo, double hi, double tolerance, const std::function<SweepStep(double)>& step);
+
+// The robot whose payload mass range is [its lower end, m] (COM box and inertia bound kept).
+RobotModel with_payload_mass_up_to(const RobotModel& robot, double m);
+
+}  // namespace fbv
