@@ -10,6 +10,9 @@
 #include <string>
 #include <string_view>
 
+#include <nlohmann/json.hpp>
+
+#include "fbv/dynamics/robot_quantities.hpp"
 #include "fbv/exit_codes.hpp"
 #include "model/test_models.hpp"
 
@@ -92,6 +95,38 @@ TEST(CliErrors, NonFiniteNumberInUrdf) {
 
 TEST(CliErrors, UnknownSymbolInSuspensionExpression) {
   expect_cli_error("eval", false, "k*(1 + pitch^2)", "k*(1 + pich^2)", "pich", "pich");
+}
+
+TEST(CliErrors, PayloadOutsideItsRange) {
+  const ScratchDir dir;
+  const auto model = shipped_model("rover/model-payload.yaml");
+  expect_bad_input(run_fbverify(dir, "eval " + quoted(model) + " --payload mass=3"), "--payload", "outside the model's payload range");
+  expect_bad_input(run_fbverify(dir, "eval " + quoted(model) + " --payload candidate=99"), "--payload", "give an index");
+  expect_bad_input(run_fbverify(dir, "eval " + quoted(shipped_model("rover/model.yaml")) + " --payload candidate=0"), "--payload",
+                   "no `payload:` block");
+}
+
+// `eval --payload candidate=N` evaluates the model at that witness candidate: its H is the
+// library's at_payload model's, and differs from the midpoint model's.
+TEST(CliEval, PayloadCandidateIsTheAtPayloadModel) {
+  const ScratchDir dir;
+  const auto model = shipped_model("rover/model-payload.yaml");
+  const RobotModel robot = load_robot_model(model);
+  const auto candidates = payload_candidates(*robot.payload);
+  const int last = static_cast<int>(candidates.size()) - 1;  // the heaviest payload at the box's far corner
+  const auto r = run_fbverify(dir, "eval " + quoted(model) + " --state Joint_2=-1 --json --payload candidate=" + std::to_string(last));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const ModelTpl<double> at = at_payload(robot, candidates[last]).rigid.cast<double>();
+  VectorX<double> x = VectorX<double>::Zero(robot.nq());
+  x[robot.coordinate_index("Joint_2")] = -1;
+  const Eigen::MatrixXd h = mass_matrix_of<double>(at, x), midpoint = mass_matrix_of<double>(robot.rigid.cast<double>(), x);
+  const auto parsed = nlohmann::json::parse(r.out).at("H");
+  Eigen::MatrixXd printed(robot.nq(), robot.nq());
+  for (int i = 0; i < robot.nq(); ++i)
+    for (int j = 0; j < robot.nq(); ++j) printed(i, j) = parsed.at(i).at(j).get<double>();
+  // eval computes in double under its rounding scope (round-upward): equal up to rounding.
+  EXPECT_LE((printed - h).cwiseAbs().maxCoeff(), 1e-12 * h.cwiseAbs().maxCoeff());
+  EXPECT_GT((printed - midpoint).cwiseAbs().maxCoeff(), 1e-3);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "fbv/core/interval.hpp"
+#include "fbv/core/rounding.hpp"
 #include "fbv/model/rigid_body_model.hpp"
 
 namespace fbv::test {
@@ -101,6 +102,7 @@ class RandomModelGenerator {
     do principal = Eigen::Vector3d(uniform(0.005, 0.1), uniform(0.005, 0.1), uniform(0.005, 0.1));
     while (2.0 * principal.maxCoeff() > principal.sum());
     const Eigen::Matrix3d frame = rotation();
+    RoundingScope rounding;
     return inertia_from_com(enclose(mass), enclose(Eigen::Vector3d(vector(3, 0.2))),
                             enclose(Eigen::Matrix3d(frame * principal.asDiagonal() * frame.transpose())));
   }
