@@ -1,13 +1,16 @@
 // fbverify --certify GAINS (also `fbverify certify GAINS`): the verdict on a gains file.
 #include <fmt/format.h>
 
+#include <chrono>
 #include <fstream>
+#include <optional>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
 #include "fbv/certify/certificate.hpp"
 #include "fbv/certify/conditions.hpp"
+#include "fbv/certify/sweep.hpp"
 #include "fbv/exit_codes.hpp"
 #include "fbv/io/constants_json.hpp"
 #include "fbv/io/input_error.hpp"
@@ -21,6 +24,9 @@ struct CertifyArgs {
   std::string gains, model, json_out, cert, report, junit;
   SearchArgs search{.time_limit = 30};
   bool json = false;
+  bool max_payload = false, sweep_domain = false;
+  double tolerance = 0;  // of the sweeps; 0: 1% of the range searched
+  double sweep_max = 1;  // --sweep-domain searches s in (0, sweep_max]
 };
 
 nlohmann::json interval_json(const Interval& x) { return nlohmann::json::array({x.lower(), x.upper()}); }
@@ -97,6 +103,55 @@ void check_report_names(const CertifyArgs& a) {
     throw InputError({a.junit}, "--junit writes JUnit XML: name the file .xml");
 }
 
+ConstantsOptions options_of(const CertifyArgs& a) { return constants_options(a.search, a.json); }
+
+// --max-payload (the payload mass range's upper end, from its lower end to the declared one) and
+// --sweep-domain (a factor s on the passive box about the rest point, in (0, --sweep-max]).
+int sweep(const RobotModel& robot, const Gains& gains, const CertifyArgs& a) {
+  if (a.max_payload && a.sweep_domain) throw InputError({"--max-payload"}, "give --max-payload or --sweep-domain, not both");
+  if (a.max_payload && (!robot.payload || robot.payload->mass.is_point()))
+    throw InputError({robot.model_file.string()}, "--max-payload needs a `payload:` block with a mass range [lo, hi]");
+  const std::string what = a.max_payload ? "payload mass upper end (kg)" : "passive domain scale s";
+  const double lo = a.max_payload ? robot.payload->mass.low.upper() : 0.0;
+  const double hi = a.max_payload ? robot.payload->mass.high.lower() : a.sweep_max;
+  const auto start = std::chrono::steady_clock::now();
+  const SweepResult r = largest_certified(lo, hi, a.tolerance > 0 ? a.tolerance : 0.01 * (hi - lo), [&](double x) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const RobotModel at = a.max_payload ? with_payload_mass_up_to(robot, x) : with_passive_domain_scaled(robot, x);
+    const GainsVerdict v = certify_gains(at, gains, options_of(a));
+    const SweepStep s{x, v.verdict, limiting_conditions(v.conditions),
+                      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()};
+    if (!a.json)
+      std::cout << fmt::format("{} = {:<10.6g} {:<14} ({:.0f} s)  {}\n", what, x, to_string(s.verdict), s.seconds, s.limited_by)
+                << std::flush;
+    return s;
+  });
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::string limits;  // at the smallest value that failed
+  for (const auto& s : r.steps)
+    if (s.verdict != Verdict::kCertified && s.value == r.first_failing) limits = s.limited_by;
+  if (a.json) {
+    nlohmann::json steps = nlohmann::json::array();
+    for (const auto& s : r.steps)
+      steps.push_back({{"value", s.value}, {"verdict", to_string(s.verdict)}, {"seconds", s.seconds}, {"limited_by", s.limited_by}});
+    const bool all = r.certified && *r.certified == hi;
+    std::cout << nlohmann::json{{"sweep", a.max_payload ? "max_payload" : "domain"},
+                                {"certified", r.certified ? nlohmann::json(*r.certified) : nlohmann::json()},
+                                {"first_failing", all ? nlohmann::json() : nlohmann::json(r.first_failing)},
+                                {"limited_by", limits}, {"steps", steps}, {"seconds", seconds}}
+                     .dump(2)
+              << "\n";
+  } else if (!r.certified) {
+    std::cout << fmt::format("\nNo tested {} certifies (down to {:.6g}); limited by {}. {:.0f} s.\n", what, r.first_failing, limits, seconds);
+  } else if (*r.certified == hi) {
+    std::cout << fmt::format("\nCERTIFIED over the whole range searched: {} = {:.6g}. {:.0f} s.\n", what, hi, seconds);
+  } else {
+    std::cout << fmt::format("\nLargest certified {}: {:.6g} (not certified at {:.6g}: {}). {:.0f} s.\n", what, *r.certified,
+                             r.first_failing, limits, seconds);
+  }
+  return r.certified ? exit_code::kSuccess : exit_code::kNotCertified;
+}
+
 int certify(const CertifyArgs& a) {
   check_report_names(a);
   std::filesystem::path model_path = a.model;
@@ -110,32 +165,22 @@ int certify(const CertifyArgs& a) {
   const Gains gains = load_gains(a.gains, robot);
   if (robot.n_passive == 0)
     throw InputError({model_path.string()}, "the model has no passive coordinates: conditions (48)-(50) need a suspension");
-  const ConstantsReport report =
-      compute_constants(robot, constants_options(a.search, a.json), constants_the_conditions_use());
-  const ConditionConstants constants = condition_constants(report);
-  double alpha;
-  bool chosen = false;
-  if (gains.alpha) {
-    alpha = gains.alpha->midpoint();
-  } else {
-    alpha = choose_alpha(constants, gains).value_or(1.0);
-    chosen = true;
-  }
-  const Interval alpha_enclosure = gains.alpha ? *gains.alpha : Interval(alpha);
-  const auto conditions = evaluate_conditions(constants, gains, alpha_enclosure);
-  const Verdict verdict = verdict_of(conditions);
-  const nlohmann::json j = result_json(verdict, alpha, chosen, conditions, report, gains, robot, a);
+  if (a.max_payload || a.sweep_domain) return sweep(robot, gains, a);
+  const GainsVerdict o = certify_gains(robot, gains, options_of(a));
+  const nlohmann::json j = result_json(o.verdict, o.alpha, o.alpha_chosen, o.conditions, o.report, gains, robot, a);
   if (!a.json_out.empty()) std::ofstream(a.json_out) << j.dump(2) << "\n";
   for (const auto& file : {a.report, a.junit})
     if (!file.empty()) report::write_report(file, report::result_from_json(j, "the result"));
   if (!a.cert.empty())
-    std::ofstream(a.cert) << make_certificate({robot, gains, report, alpha_enclosure, chosen, conditions, verdict}, a.cert).dump(1)
+    std::ofstream(a.cert) << make_certificate({robot, gains, o.report, o.alpha_enclosure, o.alpha_chosen, o.conditions, o.verdict},
+                                              a.cert)
+                                 .dump(1)
                           << "\n";
   if (a.json)
     std::cout << j.dump(2) << "\n";
   else
-    print_screen(verdict, alpha, chosen, conditions, gains, robot);
-  switch (verdict) {
+    print_screen(o.verdict, o.alpha, o.alpha_chosen, o.conditions, gains, robot);
+  switch (o.verdict) {
     case Verdict::kCertified: return exit_code::kSuccess;
     case Verdict::kNotCertified: return exit_code::kNotCertified;
     case Verdict::kInconclusive: return exit_code::kInconclusive;
@@ -153,6 +198,11 @@ void add_certify_options(CLI::App* cmd) {
   cmd->add_option("--report", g_args.report, "write a report: FILE.md (Markdown) or FILE.html (one self-contained page)");
   cmd->add_option("--junit", g_args.junit, "write the conditions as JUnit XML test cases (FILE.xml) for CI");
   cmd->add_flag("--json", g_args.json, "JSON output");
+  cmd->add_flag("--max-payload", g_args.max_payload, "largest payload mass upper end that certifies (bisection)");
+  cmd->add_flag("--sweep-domain", g_args.sweep_domain, "largest scale of the passive box that certifies (bisection)");
+  cmd->add_option("--tolerance", g_args.tolerance, "bisection tolerance of the sweeps (default: 1% of the range)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--sweep-max", g_args.sweep_max, "--sweep-domain searches s in (0, this] (default 1)")->check(CLI::PositiveNumber);
 }
 
 }  // namespace
