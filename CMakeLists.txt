@@ -41,7 +41,7 @@ target_link_libraries(fbv_core PUBLIC Eigen3::Eigen Boost::headers)
 # Everything above the core: models, dynamics, constants, certification. One folder per layer.
 file(GLOB FBV_SOURCES CONFIGURE_DEPENDS
   src/io/*.cpp src/model/*.cpp src/dynamics/*.cpp src/linalg/*.cpp src/bnb/*.cpp src/constants/*.cpp src/certify/*.cpp src/checker/*.cpp
-  src/report/*.cpp)
+  src/report/*.cpp src/region/*.cpp)
 add_library(fbv STATIC ${FBV_SOURCES} src/empty.cpp)
 target_include_directories(fbv PUBLIC ${urdfdom_INCLUDE_DIRS})
 find_library(TINYXML_LIBRARY tinyxml REQUIRED)

@@ -80,29 +80,15 @@ void print_screen(Verdict verdict, double alpha, bool chosen, const std::vector<
 }
 
 int certify(const CertifyArgs& a) {
-  std::filesystem::path model_path = a.model;
-  if (model_path.empty()) {
-    const auto from_gains = model_path_of_gains(a.gains);
-    if (!from_gains)
-      throw InputError({a.gains}, "no model: add `model: path/to/model.yaml` to the gains file or pass --model");
-    model_path = *from_gains;
-  }
-  const RobotModel robot = load_robot_model(model_path);
-  const Gains gains = load_gains(a.gains, robot);
-  if (robot.n_passive == 0)
-    throw InputError({model_path.string()}, "the model has no passive coordinates: conditions (48)-(50) need a suspension");
-  const ConstantsReport report =
-      compute_constants(robot, constants_options(a.gap, a.time_limit, a.threads, !a.quiet && !a.json));
+  const GainsOnModel in =
+      load_gains_on_model(a.gains, a.model, constants_options(a.gap, a.time_limit, a.threads, !a.quiet && !a.json));
+  const RobotModel& robot = in.robot;
+  const Gains& gains = in.gains;
+  const ConstantsReport& report = in.report;
   const ConditionConstants constants = condition_constants(report);
-  double alpha;
-  bool chosen = false;
-  if (gains.alpha) {
-    alpha = gains.alpha->midpoint();
-  } else {
-    alpha = choose_alpha(constants, gains).value_or(1.0);
-    chosen = true;
-  }
-  const Interval alpha_enclosure = gains.alpha ? *gains.alpha : Interval(alpha);
+  const double alpha = in.alpha;
+  const bool chosen = in.alpha_chosen;
+  const Interval alpha_enclosure = in.alpha_enclosure;
   const auto conditions = evaluate_conditions(constants, gains, alpha_enclosure);
   const Verdict verdict = verdict_of(conditions);
   const nlohmann::json j = result_json(verdict, alpha, chosen, conditions, report, gains);

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 
+#include "fbv/certify/gains.hpp"
 #include "fbv/constants/constants.hpp"
 
 namespace fbv::cli {
@@ -20,6 +21,19 @@ int guarded(const std::function<int()>& body);
 // The search options shared by `constants` and `certify`.
 ConstantsOptions constants_options(double gap, double time_limit, int threads, bool progress);
 
+// What `certify` and `region` start from: the model (--model, else the gains file's `model:`),
+// the gains, the certified constants and alpha (the gains file's, else chosen in the range (50)).
+struct GainsOnModel {
+  RobotModel robot;
+  Gains gains;
+  ConstantsReport report;
+  double alpha = 1.0;
+  Interval alpha_enclosure;
+  bool alpha_chosen = false;
+};
+GainsOnModel load_gains_on_model(const std::string& gains_file, const std::string& model_file,
+                                 const ConstantsOptions& options);
+
 // One registration per command file.
 void register_selftest(CLI::App& app, CommandRunner& runner);
 void register_info(CLI::App& app, CommandRunner& runner);
@@ -27,5 +41,6 @@ void register_eval(CLI::App& app, CommandRunner& runner);
 void register_constants(CLI::App& app, CommandRunner& runner);
 void register_certify(CLI::App& app, CommandRunner& runner);
 void register_check(CLI::App& app, CommandRunner& runner);
+void register_region(CLI::App& app, CommandRunner& runner);
 
 }  // namespace fbv::cli

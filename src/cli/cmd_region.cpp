@@ -1,0 +1,266 @@
+// fbverify region GAINS: the stability regions of Section IV (Fig. 3, Fig. 5) from certified
+// constants; docs/region.md says what each level proves.
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.hpp"
+#include "fbv/exit_codes.hpp"
+#include "fbv/io/input_error.hpp"
+#include "fbv/region/region.hpp"
+#include "fbv/report/svg_plot.hpp"
+
+namespace fbv::cli {
+namespace {
+
+struct RegionArgs {
+  std::string gains, model, slice = "both", out;
+  double gap = 1e-3, time_limit = 30;
+  int threads = 0;
+  bool json = false, quiet = false;
+};
+
+nlohmann::json norms_json(const Norms& n) {
+  return {{"x_tilde_p", n.xp}, {"x_tilde_a", n.xa}, {"x_dot_p", n.vp}, {"x_dot_a", n.va}};
+}
+
+nlohmann::json xi_json(const XiCoefficients& k) {
+  return {{"h", k.h}, {"alpha", k.alpha}, {"q", k.q}, {"m", k.m}, {"G", k.G}};
+}
+
+nlohmann::json level_json(const LevelResult& l) {
+  return {{"level", l.level}, {"limited_by", to_string(l.limited_by)}, {"cells", l.cells},
+          {"budget_exhausted", l.budget_exhausted}};
+}
+
+nlohmann::json constants_json(const RegionConstants& c) {
+  nlohmann::json floors = nlohmann::json::array();
+  for (const auto& f : c.floors) floors.push_back({{"radius", f.radius}, {"min_lambda_min_K_s", f.K_s}, {"min_lambda_min_B_s", f.B_s}});
+  return {{"alpha", {c.alpha.lower(), c.alpha.upper()}},
+          {"lambda_max_H", c.lambda_max_H},
+          {"lambda_min_H", c.lambda_min_H},
+          {"lambda_max_K", c.lambda_max_K},
+          {"lambda_max_B", c.lambda_max_B},
+          {"lambda_min_K_P_minus_K_I_over_alpha", c.lambda_min_KPI},
+          {"lambda_min_K_D", c.lambda_min_KD},
+          {"lambda_min_K_I", c.lambda_min_KI},
+          {"lambda_max_K_I", c.lambda_max_KI},
+          {"m_tot_g", c.m_tot_g},
+          {"max_norm_g", c.max_norm_g},
+          {"k_g", c.k_g},
+          {"k_C", c.k_C},
+          {"k_K", c.k_K},
+          {"k_B", c.k_B},
+          {"k_x", c.k_x},
+          {"suspension_floors", floors},
+          {"passive_reach", c.passive_reach},
+          {"active_reach", std::isfinite(c.active_reach) ? nlohmann::json(c.active_reach) : nlohmann::json("unbounded")}};
+}
+
+nlohmann::json result_json(const RegionResult& r) {
+  nlohmann::json j;
+  j["model"] = r.model;
+  j["gains"] = r.gains;
+  j["verdict"] = to_string(r.verdict);
+  j["guaranteed"] = r.guaranteed;
+  if (!r.guaranteed) j["why_not"] = r.why_not;
+  j["n_passive"] = r.n_passive;
+  j["norms"] = {"x_tilde_p", "x_tilde_a", "x_dot_p", "x_dot_a"};
+  j["xi_form"] = "h/2 (||x_dot|| + alpha ||x_tilde||)^2 + q/2 ||x_tilde||^2 + m ||x_tilde_p|| + G ||x_tilde||";
+  j["xi_paper"] = xi_json(r.xi_paper);
+  j["xi_sound"] = xi_json(r.xi_sound);
+  j["inside"] = "xi_sound(norms) + alpha/2 a_tilde^T K_I a_tilde < sound.level, ||x_tilde_p|| <= passive_reach, "
+                "||x_tilde_a|| <= active_reach (strict; a_tilde = 0: integrator preloaded with K_I^-1 g_a(x_d))";
+  j["origin_ball"] = {{"mu", r.origin.mu}, {"kappa", r.origin.kappa}, {"radius", r.origin.radius}};
+  j["sound"] = level_json(r.sound);
+  j["sound"]["proven"] = r.guaranteed;
+  j["integral_term_zero_integrator_at_rest"] = r.integrator_from_zero;
+  j["constants"] = constants_json(r.constants);
+  j["slices"] = nlohmann::json::array();
+  for (const auto& s : r.slices) {
+    nlohmann::json e;
+    e["slice"] = to_string(s.slice);
+    e["level"] = r.sound.level;
+    e["proven"] = r.guaranteed;
+    e["rectangle"] = {{"extent", norms_json(s.sound_rectangle.extent)}, {"inscribed", norms_json(s.sound_rectangle.inscribed)}};
+    e["paper"] = level_json(s.paper);
+    e["paper"]["proven"] = false;
+    e["paper"]["rectangle"] = {{"extent", norms_json(s.paper_rectangle.extent)},
+                               {"inscribed", norms_json(s.paper_rectangle.inscribed)}};
+    e["constants"] = j["constants"];
+    e["figure"] = fmt::format("region-{}.svg", to_string(s.slice));
+    j["slices"].push_back(e);
+  }
+  return j;
+}
+
+// The slice's curve xi = level as y(x) (xi increases in both norms), for the shaded region.
+std::vector<double> level_curve(const XiCoefficients& k, Slice s, double level, const std::vector<double>& xs,
+                                double y_max) {
+  std::vector<double> ys;
+  for (double x : xs) {
+    auto at = [&](double y) {
+      const Norms n = s == Slice::kActiveRest ? Norms{x, 0, y, 0} : Norms{0, x, 0, y};
+      return xi(k, n);
+    };
+    if (!(at(0) < level)) {
+      ys.push_back(0);
+      continue;
+    }
+    double lo = 0, hi = y_max;
+    if (at(hi) < level) {
+      ys.push_back(hi);
+      continue;
+    }
+    for (int i = 0; i < 60; ++i) (at(0.5 * (lo + hi)) < level ? lo : hi) = 0.5 * (lo + hi);
+    ys.push_back(lo);
+  }
+  return ys;
+}
+
+void write_figure(const RegionResult& r, const SliceRegion& s, const std::filesystem::path& dir) {
+  const bool active = s.slice == Slice::kActiveRest;
+  const std::string part = active ? "p" : "a";
+  const std::array<bool, 4> free = active ? std::array<bool, 4>{true, false, true, false}
+                                          : std::array<bool, 4>{false, true, false, true};
+  const SearchBox box = search_box(r.constants, s.slice, false);
+  const int ix = active ? 0 : 1, iy = active ? 2 : 3;
+  auto x_of = [&](const Norms& n) { return active ? n.xp : n.xa; };
+  auto y_of = [&](const Norms& n) { return active ? n.vp : n.va; };
+  // Show the region and its surroundings: 2.5 times the larger region, within the search box.
+  const double rx = std::fmax(x_of(s.paper_rectangle.extent), x_of(s.sound_rectangle.extent));
+  const double ry = std::fmax(y_of(s.paper_rectangle.extent), y_of(s.sound_rectangle.extent));
+  const double x_max = rx > 0 ? std::fmin(2.5 * rx, box.extent[ix]) : box.extent[ix];
+  const double y_max = ry > 0 ? std::fmin(2.5 * ry, box.extent[iy]) : box.extent[iy];
+  (void)free;
+  const std::string xl = fmt::format("||x~_{}||", part), yl = fmt::format("||xdot_{}||", part);
+  svg::Plot plot(fmt::format("xi (59), {} ({})", to_string(s.slice), r.guaranteed ? "guaranteed region" : "NOT guaranteed"),
+                 xl, yl, {0, x_max}, {0, y_max});
+  const int n = 81;
+  svg::Grid grid;
+  for (int i = 0; i < n; ++i) grid.x.push_back(x_max * i / (n - 1)), grid.y.push_back(y_max * i / (n - 1));
+  std::vector<double> cx, cy, cxi, csound, cell;
+  for (double y : grid.y)
+    for (double x : grid.x) {
+      const Norms p = active ? Norms{x, 0, y, 0} : Norms{0, x, 0, y};
+      grid.z.push_back(xi(r.xi_paper, p));
+      cx.push_back(x), cy.push_back(y), cxi.push_back(grid.z.back()), csound.push_back(xi(r.xi_sound, p));
+      cell.push_back(ell(r.constants, p));
+    }
+  std::vector<double> xs;
+  for (int i = 0; i <= 200; ++i) xs.push_back(x_max * i / 200);
+  const svg::Style green{"#2ca02c", 1.5, "#2ca02c", 0.35, ""};
+  if (r.guaranteed) {
+    std::vector<double> px = xs, py = level_curve(r.xi_sound, s.slice, r.sound.level, xs, y_max);
+    px.push_back(0), py.push_back(0);
+    plot.polygon(px, py, green, fmt::format("guaranteed: xi_sound < {:.4g}", r.sound.level));
+  }
+  const svg::Style red{"#d62728", 0.2, "#d62728", 0.5, ""};
+  const auto cells = ell_unproven_cells(r.constants, s.slice, x_max, y_max, 7);
+  for (const auto& c : cells) plot.rectangle({c[0], c[1]}, {c[2], c[3]}, red);
+  plot.legend_entry("l > 0 not excluded", red);
+  double z_max = 0;
+  for (double z : grid.z) z_max = std::fmax(z_max, z);
+  std::vector<double> levels;
+  for (double t : svg::nice_ticks({0, z_max}, 6))
+    if (t > 0 && t < z_max) levels.push_back(t);
+  plot.contours(grid, levels, {"#7f7f7f", 0.8, "none", 1, ""});
+  plot.legend_entry("xi contours", {"#7f7f7f", 0.8, "none", 1, ""});
+  if (s.paper.level > 0 && std::isfinite(s.paper.level)) {
+    const svg::Style dashed{"#1f77b4", 1.8, "none", 1, "5 3"};
+    plot.line(xs, level_curve(r.xi_paper, s.slice, s.paper.level, xs, y_max), dashed,
+              fmt::format("paper's construction: xi = {:.4g}{}", s.paper.level, r.guaranteed ? "" : " (not guaranteed)"));
+  }
+  const std::string stem = fmt::format("region-{}", to_string(s.slice));
+  std::ofstream(dir / (stem + ".svg")) << plot.render();
+  svg::write_csv(dir / (stem + ".csv"), {xl, yl, "xi_paper", "xi_sound", "ell"}, {cx, cy, cxi, csound, cell});
+  std::vector<double> c0, c1, c2, c3;
+  for (const auto& c : cells) c0.push_back(c[0]), c1.push_back(c[1]), c2.push_back(c[2]), c3.push_back(c[3]);
+  svg::write_csv(dir / (stem + "-cells.csv"), {xl + " lo", xl + " hi", yl + " lo", yl + " hi"}, {c0, c1, c2, c3});
+}
+
+void print_rectangle(const char* what, const NormRectangle& r, Slice s) {
+  const bool active = s == Slice::kActiveRest;
+  const std::string p = active ? "p" : "a";
+  std::cout << fmt::format("    {:<8} ||x~_{}|| <= {:.4g}, ||xdot_{}|| <= {:.4g} (each alone); box {:.4g} x {:.4g} inside\n",
+                           what, p, active ? r.extent.xp : r.extent.xa, p, active ? r.extent.vp : r.extent.va,
+                           active ? r.inscribed.xp : r.inscribed.xa, active ? r.inscribed.vp : r.inscribed.va);
+}
+
+void print_screen(const RegionResult& r, const GainsOnModel& in) {
+  if (r.guaranteed)
+    std::cout << fmt::format("REGION GUARANTEED: level {:.6g} of xi_sound (all four norms, docs/region.md)\n", r.sound.level);
+  else
+    std::cout << "NOT GUARANTEED: " << r.why_not << "\n";
+  std::cout << fmt::format("model {}, gains {}, alpha = {:.6g}{}\n", in.robot.name, r.gains, in.alpha,
+                           in.alpha_chosen ? " (chosen by fbverify)" : "");
+  std::cout << fmt::format("l < 0 for 0 < ||n|| < {:.4g} (mu {:.4g}, kappa {:.4g}); D: ||x~_p|| <= {:.4g}, ||x~_a|| <= {}\n",
+                           r.origin.radius, r.origin.mu, r.origin.kappa, r.constants.passive_reach,
+                           std::isfinite(r.constants.active_reach) ? fmt::format("{:.4g}", r.constants.active_reach)
+                                                                   : std::string("unbounded (continuous joints)"));
+  std::cout << fmt::format("sound level {:.6g} (limited by {}{}), region xi_sound + alpha/2 a~'K_I a~ < level{}\n",
+                           r.sound.level, to_string(r.sound.limited_by),
+                           r.sound.limited_by == Limit::kPassiveDomain || r.sound.limited_by == Limit::kActiveDomain
+                               ? ": shrunk to fit D"
+                               : "",
+                           r.guaranteed ? "" : " (NOT guaranteed)");
+  std::cout << fmt::format("  integrator started at zero, arm at rest: the integral term is <= {:.4g}\n",
+                           r.integrator_from_zero);
+  for (const auto& s : r.slices) {
+    std::cout << fmt::format("slice {}: paper's construction level {:.6g} (limited by {}; not an invariance proof)\n",
+                             to_string(s.slice), s.paper.level, to_string(s.paper.limited_by));
+    print_rectangle("sound:", s.sound_rectangle, s.slice);
+    print_rectangle("paper:", s.paper_rectangle, s.slice);
+  }
+}
+
+int region(const RegionArgs& a) {
+  std::vector<Slice> slices;
+  if (a.slice == "both")
+    slices = {Slice::kActiveRest, Slice::kPassiveRest};
+  else if (const auto s = slice_from_string(a.slice))
+    slices = {*s};
+  else
+    throw InputError({"--slice"}, "--slice must be active-rest, passive-rest or both, not '" + a.slice + "'");
+  const ConstantsOptions copts = constants_options(a.gap, a.time_limit, a.threads, !a.quiet && !a.json);
+  const GainsOnModel in = load_gains_on_model(a.gains, a.model, copts);
+  RegionOptions ro;
+  ro.time_limit_seconds = a.time_limit;
+  const RegionResult r = compute_region(in.robot, in.gains, in.alpha_enclosure, in.report, copts, slices, ro);
+  const nlohmann::json j = result_json(r);
+  if (!a.out.empty()) {
+    std::filesystem::create_directories(a.out);
+    std::ofstream(std::filesystem::path(a.out) / "region.json") << j.dump(2) << "\n";
+    for (const auto& s : r.slices) write_figure(r, s, a.out);
+  }
+  if (a.json)
+    std::cout << j.dump(2) << "\n";
+  else
+    print_screen(r, in);
+  if (r.guaranteed) return exit_code::kSuccess;
+  return r.verdict == Verdict::kInconclusive ? exit_code::kInconclusive : exit_code::kNotCertified;
+}
+
+RegionArgs g_args;
+
+}  // namespace
+
+void register_region(CLI::App& app, CommandRunner& runner) {
+  auto* cmd = app.add_subcommand("region", "stability regions (paper Section IV, Fig. 3 / Fig. 5) with {l > 0} excluded");
+  cmd->add_option("gains", g_args.gains, "gains file")->required();
+  cmd->add_option("--model", g_args.model, "model file (default: the gains file's `model:`)");
+  cmd->add_option("--slice", g_args.slice, "active-rest, passive-rest or both (default)");
+  cmd->add_option("--out", g_args.out, "write region.json, region-<slice>.svg and CSVs into this folder");
+  cmd->add_option("--gap", g_args.gap, "target relative gap per constant (default 1e-3)")->check(CLI::PositiveNumber);
+  cmd->add_option("--time-limit", g_args.time_limit, "seconds per constant and per level search (default 30; 0: none)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threads", g_args.threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--json", g_args.json, "JSON output");
+  cmd->add_flag("--quiet", g_args.quiet, "no progress line");
+  cmd->callback([&runner] { runner = [] { return guarded([] { return region(g_args); }); }; });
+}
+
+}  // namespace fbv::cli
