@@ -124,8 +124,6 @@ std::vector<double> level_curve(const XiCoefficients& k, Slice s, double level, 
 void write_figure(const RegionResult& r, const SliceRegion& s, const std::filesystem::path& dir) {
   const bool active = s.slice == Slice::kActiveRest;
   const std::string part = active ? "p" : "a";
-  const std::array<bool, 4> free = active ? std::array<bool, 4>{true, false, true, false}
-                                          : std::array<bool, 4>{false, true, false, true};
   const SearchBox box = search_box(r.constants, s.slice, false);
   const int ix = active ? 0 : 1, iy = active ? 2 : 3;
   auto x_of = [&](const Norms& n) { return active ? n.xp : n.xa; };
@@ -135,11 +133,10 @@ void write_figure(const RegionResult& r, const SliceRegion& s, const std::filesy
   const double ry = std::fmax(y_of(s.paper_rectangle.extent), y_of(s.sound_rectangle.extent));
   const double x_max = rx > 0 ? std::fmin(2.5 * rx, box.extent[ix]) : box.extent[ix];
   const double y_max = ry > 0 ? std::fmin(2.5 * ry, box.extent[iy]) : box.extent[iy];
-  (void)free;
   const std::string xl = fmt::format("||x~_{}||", part), yl = fmt::format("||xdot_{}||", part);
   svg::Plot plot(fmt::format("xi (59), {} ({})", to_string(s.slice), r.guaranteed ? "guaranteed region" : "NOT guaranteed"),
                  xl, yl, {0, x_max}, {0, y_max});
-  const int n = 81;
+  const int n = 41;  // xi is a smooth quadratic: 41 x 41 samples draw its contours
   svg::Grid grid;
   for (int i = 0; i < n; ++i) grid.x.push_back(x_max * i / (n - 1)), grid.y.push_back(y_max * i / (n - 1));
   std::vector<double> cx, cy, cxi, csound, cell;
@@ -241,7 +238,9 @@ int region(const RegionArgs& a) {
   else
     print_screen(r, in);
   if (r.guaranteed) return exit_code::kSuccess;
-  return r.verdict == Verdict::kInconclusive ? exit_code::kInconclusive : exit_code::kNotCertified;
+  // Gains that fail a condition for sure: 1; undecided gains, or certified gains whose region is
+  // not proven (a constant too loose, e.g. lambda_min(H)): 2.
+  return r.verdict == Verdict::kNotCertified ? exit_code::kNotCertified : exit_code::kInconclusive;
 }
 
 RegionArgs g_args;
