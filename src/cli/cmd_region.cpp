@@ -60,6 +60,11 @@ nlohmann::json constants_json(const RegionConstants& c) {
           {"active_reach", std::isfinite(c.active_reach) ? nlohmann::json(c.active_reach) : nlohmann::json("unbounded")}};
 }
 
+// How far inside the active ranges the targets must be for x_a,d + x~_a to stay in D.
+double target_margin(const RegionResult& r) {
+  return rectangle(r.xi_sound, r.sound.level, {false, true, false, false}).extent.xa;
+}
+
 nlohmann::json result_json(const RegionResult& r) {
   nlohmann::json j;
   j["model"] = r.model;
@@ -78,6 +83,7 @@ nlohmann::json result_json(const RegionResult& r) {
   j["sound"] = level_json(r.sound);
   j["sound"]["proven"] = r.guaranteed;
   j["integral_term_zero_integrator_at_rest"] = r.integrator_from_zero;
+  j["active_target_margin"] = target_margin(r);
   j["constants"] = constants_json(r.constants);
   j["slices"] = nlohmann::json::array();
   for (const auto& s : r.slices) {
@@ -206,6 +212,9 @@ void print_screen(const RegionResult& r, const GainsOnModel& in) {
                            r.guaranteed ? "" : " (NOT guaranteed)");
   std::cout << fmt::format("  integrator started at zero, arm at rest: the integral term is <= {:.4g}\n",
                            r.integrator_from_zero);
+  if (std::isfinite(r.constants.active_reach))
+    std::cout << fmt::format("  assumes targets x_a,d at least {:.4g} (the region's ||x~_a|| extent) inside every active range\n",
+                             target_margin(r));
   for (const auto& s : r.slices) {
     std::cout << fmt::format("slice {}: paper's construction level {:.6g} (limited by {}; not an invariance proof)\n",
                              to_string(s.slice), s.paper.level, to_string(s.paper.limited_by));
