@@ -11,7 +11,7 @@ run() {  # name gains [model]
   mkdir -p "docs/figures/$name"
   ./build/fbverify region "$gains" ${model:+--model "$model"} --time-limit "$limit" --quiet \
     --out "docs/figures/$name" | tee "docs/figures/$name/region.txt"
-  echo "exit code ${PIPESTATUS[0]} (0 guaranteed, 1 not certified or not proven, 2 inconclusive)" \
+  echo "exit code ${PIPESTATUS[0]} (0 guaranteed, 1 gains not certified, 2 gains undecided or region not proven)" \
     | tee -a "docs/figures/$name/region.txt"
 }
 run rover-certified models/rover/gains-certified.yaml

@@ -212,7 +212,7 @@ void print_screen(const RegionResult& r, const GainsOnModel& in) {
                            r.guaranteed ? "" : " (NOT guaranteed)");
   std::cout << fmt::format("  integrator started at zero, arm at rest: the integral term is <= {:.4g}\n",
                            r.integrator_from_zero);
-  if (std::isfinite(r.constants.active_reach))
+  if (r.guaranteed && std::isfinite(r.constants.active_reach))
     std::cout << fmt::format("  assumes targets x_a,d at least {:.4g} (the region's ||x~_a|| extent) inside every active range\n",
                              target_margin(r));
   for (const auto& s : r.slices) {
