@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <queue>
+#include <tuple>
 
 #include "fbv/bnb/cover.hpp"
 #include "fbv/linalg/symmetric_eigen_bounds.hpp"
@@ -362,7 +363,17 @@ std::vector<std::array<double, 4>> ell_unproven_cells(const RegionConstants& c, 
     self(self, xm, x1, ym, y1, d + 1);
   };
   visit(visit, 0.0, x_max, 0.0, y_max, 0);
-  return out;
+  // Every emitted cell has the finest size: merge runs along x of one row into one rectangle.
+  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) {
+    return std::tie(a[2], a[0]) < std::tie(b[2], b[0]);
+  });
+  std::vector<std::array<double, 4>> merged;
+  for (const auto& cell : out)
+    if (!merged.empty() && merged.back()[2] == cell[2] && merged.back()[1] == cell[0])
+      merged.back()[1] = cell[1];
+    else
+      merged.push_back(cell);
+  return merged;
 }
 
 double integral_term_from_zero_integrator(const RegionConstants& c, double norm_x_tilde_a) {

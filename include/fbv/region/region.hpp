@@ -132,7 +132,8 @@ struct NormRectangle {
 };
 NormRectangle rectangle(const XiCoefficients& k, double level, const std::array<bool, 4>& free);
 
-// A cover of a 2-D slice by cells not proven l < 0 (for figures): [x_lo, x_hi, y_lo, y_hi].
+// A cover of a 2-D slice's {l >= 0} by cells not proven l < 0 at quadtree depth `depth` (for
+// figures), runs along x merged: [x_lo, x_hi, y_lo, y_hi].
 std::vector<std::array<double, 4>> ell_unproven_cells(const RegionConstants& c, Slice slice, double x_max,
                                                       double y_max, int depth);
 
