@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 
+#include "fbv/certify/gains.hpp"
 #include "fbv/constants/constants.hpp"
 
 namespace fbv::cli {
@@ -31,6 +32,19 @@ void add_search_options(CLI::App* cmd, SearchArgs& args);
 // `json`: the command prints JSON, so no progress line either.
 ConstantsOptions constants_options(const SearchArgs& args, bool json);
 
+// What `certify` and `region` start from: the model (--model, else the gains file's `model:`),
+// the gains, the certified constants and alpha (the gains file's, else chosen in the range (50)).
+struct GainsOnModel {
+  RobotModel robot;
+  Gains gains;
+  ConstantsReport report;
+  double alpha = 1.0;
+  Interval alpha_enclosure;
+  bool alpha_chosen = false;
+};
+GainsOnModel load_gains_on_model(const std::string& gains_file, const std::string& model_file,
+                                 const ConstantsOptions& options);
+
 // One registration per command file.
 void register_selftest(CLI::App& app, CommandRunner& runner);
 void register_info(CLI::App& app, CommandRunner& runner);
@@ -40,5 +54,6 @@ void register_certify(CLI::App& app, CommandRunner& runner);
 void register_check(CLI::App& app, CommandRunner& runner);
 void register_report(CLI::App& app, CommandRunner& runner);
 void register_tune(CLI::App& app, CommandRunner& runner);
+void register_region(CLI::App& app, CommandRunner& runner);
 
 }  // namespace fbv::cli
