@@ -27,6 +27,17 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(OpenSSL REQUIRED)
+find_package(mujoco REQUIRED)
+# Debian 12's libmujoco-dev exports /usr/include/libqhull_r/, which only libqhull-dev (not a
+# dependency; no public MuJoCo header needs it) provides: keep the include dirs that exist.
+get_target_property(mujoco_includes mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
+set(mujoco_existing_includes)
+foreach(dir IN LISTS mujoco_includes)
+  if(EXISTS "${dir}")
+    list(APPEND mujoco_existing_includes "${dir}")
+  endif()
+endforeach()
+set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${mujoco_existing_includes}")
 
 configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/fbv/version.hpp @ONLY)
 
@@ -41,12 +52,12 @@ target_link_libraries(fbv_core PUBLIC Eigen3::Eigen Boost::headers)
 # Everything above the core: models, dynamics, constants, certification. One folder per layer.
 file(GLOB FBV_SOURCES CONFIGURE_DEPENDS
   src/io/*.cpp src/model/*.cpp src/dynamics/*.cpp src/linalg/*.cpp src/bnb/*.cpp src/constants/*.cpp src/certify/*.cpp src/checker/*.cpp
-  src/report/*.cpp)
+  src/report/*.cpp src/simulate/*.cpp)
 add_library(fbv STATIC ${FBV_SOURCES} src/empty.cpp)
 target_include_directories(fbv PUBLIC ${urdfdom_INCLUDE_DIRS})
 find_library(TINYXML_LIBRARY tinyxml REQUIRED)
 target_link_libraries(fbv PUBLIC fbv_core TBB::tbb yaml-cpp ${urdfdom_LIBRARIES} ${TINYXML_LIBRARY}
-  nlohmann_json::nlohmann_json fmt::fmt OpenSSL::Crypto)
+  nlohmann_json::nlohmann_json fmt::fmt OpenSSL::Crypto mujoco::mujoco)
 
 file(GLOB FBV_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(fbverify ${FBV_CLI_SOURCES})

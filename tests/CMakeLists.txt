@@ -18,7 +18,7 @@ set(ORACLE_LIBS ${MPFI_LIBRARY} ${MPFR_LIBRARY} ${GMP_LIBRARY})
 find_package(orocos_kdl QUIET)
 file(GLOB CORE_TEST_SOURCES CONFIGURE_DEPENDS core/*.cpp)
 fbv_add_test_suite(core_tests SOURCES ${CORE_TEST_SOURCES} LIBS fbv_core TBB::tbb ${ORACLE_LIBS})
-foreach(layer io model dynamics linalg bnb constants certify checker report cli)
+foreach(layer io model dynamics linalg bnb constants certify checker report simulate cli)
   file(GLOB layer_sources CONFIGURE_DEPENDS ${layer}/*.cpp)
   if(layer_sources)
     fbv_add_test_suite(${layer}_tests SOURCES ${layer_sources} LIBS fbv ${ORACLE_LIBS})
@@ -30,22 +30,6 @@ if(TARGET dynamics_tests)
   find_package(orocos_kdl REQUIRED)
   target_include_directories(dynamics_tests PRIVATE ${orocos_kdl_INCLUDE_DIRS})
   target_link_libraries(dynamics_tests PRIVATE ${orocos_kdl_LIBRARIES})
-endif()
-
-# The model tests use MuJoCo as an independent oracle of H and C(x,xd)xd + g.
-if(TARGET model_tests)
-  find_package(mujoco REQUIRED)
-  # Debian 12's libmujoco-dev exports /usr/include/libqhull_r/, which only libqhull-dev (not a
-  # dependency; no public MuJoCo header needs it) provides: keep the include dirs that exist.
-  get_target_property(mujoco_includes mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
-  set(mujoco_existing_includes)
-  foreach(dir IN LISTS mujoco_includes)
-    if(EXISTS "${dir}")
-      list(APPEND mujoco_existing_includes "${dir}")
-    endif()
-  endforeach()
-  set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${mujoco_existing_includes}")
-  target_link_libraries(model_tests PRIVATE mujoco::mujoco)
 endif()
 
 # The CLI tests run the built fbverify binary.

@@ -80,13 +80,7 @@ void print_screen(Verdict verdict, double alpha, bool chosen, const std::vector<
 }
 
 int certify(const CertifyArgs& a) {
-  std::filesystem::path model_path = a.model;
-  if (model_path.empty()) {
-    const auto from_gains = model_path_of_gains(a.gains);
-    if (!from_gains)
-      throw InputError({a.gains}, "no model: add `model: path/to/model.yaml` to the gains file or pass --model");
-    model_path = *from_gains;
-  }
+  const std::filesystem::path model_path = model_of_gains(a.gains, a.model);
   const RobotModel robot = load_robot_model(model_path);
   const Gains gains = load_gains(a.gains, robot);
   if (robot.n_passive == 0)

@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "fbv/certify/gains.hpp"
 #include "fbv/exit_codes.hpp"
 #include "fbv/io/input_error.hpp"
 
@@ -17,6 +18,8 @@ void register_commands(CLI::App& app) {
   register_constants(app, g_runner);
   register_certify(app, g_runner);
   register_check(app, g_runner);
+  register_export_mjcf(app, g_runner);
+  register_simulate(app, g_runner);
 }
 
 int run_selected(CLI::App& app) {
@@ -25,6 +28,14 @@ int run_selected(CLI::App& app) {
     return exit_code::kBadInput;
   }
   return g_runner();
+}
+
+std::filesystem::path model_of_gains(const std::string& gains_file, const std::string& model_option) {
+  if (!model_option.empty()) return model_option;
+  const auto from_gains = model_path_of_gains(gains_file);
+  if (!from_gains)
+    throw InputError({gains_file}, "no model: add `model: path/to/model.yaml` to the gains file or pass --model");
+  return *from_gains;
 }
 
 ConstantsOptions constants_options(double gap, double time_limit, int threads, bool progress) {

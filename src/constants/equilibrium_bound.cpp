@@ -13,7 +13,7 @@
 #include "fbv/bnb/cover.hpp"
 #include "fbv/constants/constants.hpp"
 #include "fbv/core/dual.hpp"
-#include "fbv/dynamics/robot_quantities.hpp"
+#include "fbv/dynamics/passive_equilibrium.hpp"
 
 namespace fbv {
 namespace {
@@ -82,13 +82,9 @@ class EquilibriumNormObjective : public bnb::Objective {
     return std::nullopt;
   }
 
-  // r = g_p,eff(x) + K_s(x_p) x_p: the passive rows of the equilibrium condition (32).
   template <class S, class M>
   VectorX<S> residual(const ModelTpl<M>& rigid, const VectorX<S>& x) const {
-    const VectorX<S> g = effective_gravity<S>(robot_, rigid, x);
-    const VectorX<S> xp = x.head(np_);
-    const MatrixX<S> k = suspension_stiffness<S>(robot_, xp);
-    return g.head(np_) + k * xp;
+    return passive_equilibrium_residual<S>(robot_, rigid, x);
   }
 
   Interval passive_norm(const bnb::Box& box) const {
@@ -108,26 +104,12 @@ class EquilibriumNormObjective : public bnb::Objective {
   }
 
   std::optional<Eigen::VectorXd> newton(std::span<const double> probe, bool from_probe) const {
-    using D = Dual<double, Eigen::Dynamic>;
-    Eigen::VectorXd x(n_);
-    for (int i = 0; i < n_; ++i) x[i] = i < np_ && !from_probe ? 0.0 : probe[i];
-    for (int it = 0; it < 30; ++it) {
-      VectorX<D> xd(n_);
-      for (int i = 0; i < n_; ++i) xd[i] = i < np_ ? D::variable(x[i], i, np_) : D(x[i]);
-      const VectorX<D> r = residual<D>(point_model_, xd);
-      Eigen::VectorXd rv(np_);
-      Eigen::MatrixXd j(np_, np_);
-      for (int i = 0; i < np_; ++i) {
-        rv[i] = r[i].value();
-        for (int k = 0; k < np_; ++k) j(i, k) = r[i].is_constant() ? 0.0 : r[i].gradient()[k];
-      }
-      const Eigen::VectorXd step = j.fullPivLu().solve(rv);
-      if (!step.allFinite()) return std::nullopt;
-      x.head(np_) -= step;
-      if (step.norm() <= 1e-15 * (1.0 + x.head(np_).norm())) break;
-    }
+    Eigen::VectorXd start(n_);
+    for (int i = 0; i < n_; ++i) start[i] = i < np_ && !from_probe ? 0.0 : probe[i];
+    const auto x = newton_passive_equilibrium(robot_, point_model_, start);
+    if (!x) return std::nullopt;
     for (int i = 0; i < np_; ++i)
-      if (!passive_[i].contains(x[i])) return std::nullopt;
+      if (!passive_[i].contains((*x)[i])) return std::nullopt;
     return x;
   }
 

@@ -2,48 +2,19 @@
 // the offending file, for a few classes of model-layer errors (tests/model/model_errors_test.cpp
 // checks every class at the library level).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdlib>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <string_view>
 
+#include "cli/run_fbverify.hpp"
 #include "fbv/exit_codes.hpp"
-#include "model/test_models.hpp"
 
 namespace fbv::test {
 namespace {
 
-struct Run {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
-
-std::string read_all(const std::filesystem::path& file) {
-  std::ostringstream s;
-  s << std::ifstream(file).rdbuf();
-  return s.str();
-}
-
-// Runs `fbverify <arguments>` with stdout and stderr captured in files of `dir`.
-Run run_fbverify(const ScratchDir& dir, const std::string& arguments) {
-  const auto out = dir.path() / "stdout.txt", err = dir.path() / "stderr.txt";
-  const std::string command = quoted(FBV_BINARY) + " " + arguments + " >" + quoted(out) + " 2>" + quoted(err);
-  const int status = std::system(command.c_str());
-  Run r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = read_all(out);
-  r.err = read_all(err);
-  return r;
-}
-
 // exit code 3, nothing on stdout, one line on stderr containing `where` (the file, and its line
 // when there is one) and then `says`.
-void expect_bad_input(const Run& r, const std::string& where, std::string_view says) {
+void expect_bad_input(const CommandResult& r, const std::string& where, std::string_view says) {
   EXPECT_EQ(r.exit_code, exit_code::kBadInput) << r.err;
   EXPECT_EQ(r.out, "");
   ASSERT_FALSE(r.err.empty());

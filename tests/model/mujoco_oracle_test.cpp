@@ -4,16 +4,14 @@
 // tolerance means one thing: MuJoCo against fbverify on the exported model (both engines, same
 // numbers), and the exported model against robot.rigid (the tiny masses MuJoCo needs).
 #include <gtest/gtest.h>
-#include <mujoco/mujoco.h>
 
 #include <cctype>
-#include <cstring>
-#include <memory>
 
 #include "fbv/dynamics/coriolis.hpp"
 #include "fbv/dynamics/crba.hpp"
 #include "fbv/dynamics/gravity.hpp"
 #include "fbv/io/mjcf_export.hpp"
+#include "fbv/simulate/mujoco_model.hpp"
 #include "test_models.hpp"
 
 namespace fbv::test {
@@ -24,67 +22,6 @@ constexpr double kEngineTolerance = 1e-9;    // MuJoCo vs fbverify, relative
 // Effect of kMjcfMinimumMass/-Inertia, relative: the rover's two 1e-9 kg virtual bodies add
 // 2e-9 to H_zz = 26.4 kg, i.e. 7.6e-11.
 constexpr double kTinyMassTolerance = 1e-10;
-
-// An MJCF document loaded through MuJoCo's virtual file system (no file on disk).
-class Mujoco {
- public:
-  explicit Mujoco(const std::string& xml) {
-    const auto vfs = std::make_unique<mjVFS>();  // ~2 MB: not on the stack
-    mj_defaultVFS(vfs.get());
-    if (mj_makeEmptyFileVFS(vfs.get(), "model.xml", static_cast<int>(xml.size())) != 0)
-      throw std::runtime_error("MuJoCo VFS full");
-    std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), "model.xml")], xml.data(), xml.size());
-    char error[1000] = "";
-    model_ = mj_loadXML("model.xml", vfs.get(), error, sizeof error);
-    mj_deleteVFS(vfs.get());
-    if (!model_) throw std::runtime_error(std::string("MuJoCo rejected the MJCF: ") + error + "\n" + xml);
-    data_ = mj_makeData(model_);
-  }
-  ~Mujoco() {
-    mj_deleteData(data_);
-    mj_deleteModel(model_);
-  }
-  Mujoco(const Mujoco&) = delete;
-  Mujoco& operator=(const Mujoco&) = delete;
-
-  const mjModel& model() const { return *model_; }
-
-  // MuJoCo's dof of each fbverify coordinate, by joint name.
-  std::vector<int> dofs_of(const RobotModel& robot) const {
-    std::vector<int> dofs;
-    for (const auto& c : robot.coordinates) {
-      const int joint = mj_name2id(model_, mjOBJ_JOINT, c.name.c_str());
-      if (joint < 0) throw std::runtime_error("no MuJoCo joint " + c.name);
-      dofs.push_back(model_->jnt_dofadr[joint]);
-    }
-    return dofs;
-  }
-
-  // H and qfrc_bias at (x, xd) in fbverify's coordinate order (hinge and slide joints have one
-  // qpos and one dof each, at the same address).
-  std::pair<Eigen::MatrixXd, Eigen::VectorXd> dynamics(const std::vector<int>& dofs, const Eigen::VectorXd& x,
-                                                       const Eigen::VectorXd& xd) {
-    const int n = static_cast<int>(dofs.size());
-    for (int i = 0; i < n; ++i) {
-      data_->qpos[dofs[i]] = x[i];
-      data_->qvel[dofs[i]] = xd[i];
-    }
-    mj_forward(model_, data_);
-    std::vector<mjtNum> full(n * n);
-    mj_fullM(model_, full.data(), data_->qM);
-    Eigen::MatrixXd H(n, n);
-    Eigen::VectorXd bias(n);
-    for (int i = 0; i < n; ++i) {
-      bias[i] = data_->qfrc_bias[dofs[i]];
-      for (int j = 0; j < n; ++j) H(i, j) = full[dofs[i] * n + dofs[j]];
-    }
-    return {H, bias};
-  }
-
- private:
-  mjModel* model_ = nullptr;
-  mjData* data_ = nullptr;
-};
 
 // H and C(x,xd)xd + raw g of a double model.
 std::pair<Eigen::MatrixXd, Eigen::VectorXd> fbv_dynamics(const ModelTpl<double>& model, const Eigen::VectorXd& x,
@@ -99,7 +36,7 @@ class MujocoOracle : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(MujocoOracle, ExportHasRk4AndNoGeomsDampingOrArmature) {
   const RobotModel robot = load_robot_model(shipped_model(GetParam()));
-  const Mujoco mujoco(export_mjcf(robot));
+  const MujocoModel mujoco(robot);
   const mjModel& m = mujoco.model();
   EXPECT_EQ(m.nv, robot.nq());
   EXPECT_EQ(m.nq, robot.nq());
@@ -116,14 +53,14 @@ TEST_P(MujocoOracle, ExportHasRk4AndNoGeomsDampingOrArmature) {
 
 TEST_P(MujocoOracle, MassMatrixAndBiasForcesMatchFbverify) {
   const RobotModel robot = load_robot_model(shipped_model(GetParam()));
-  Mujoco mujoco(export_mjcf(robot));
-  const std::vector<int> dofs = mujoco.dofs_of(robot);
+  const MujocoModel mujoco(robot);
+  MujocoModel::Data data(mujoco);
   const ModelTpl<double> exported = mjcf_rigid_model(robot), original = robot.rigid.cast<double>();
   StateSampler sampler(robot, 42);
   double worst_H = 0, worst_bias = 0, tiny_H = 0, tiny_bias = 0, total_H = 0, total_bias = 0;
   for (int s = 0; s < kStates; ++s) {
     const Eigen::VectorXd x = sampler.state(), xd = sampler.velocity(2.0);
-    const auto [mj_H, mj_bias] = mujoco.dynamics(dofs, x, xd);
+    const auto [mj_H, mj_bias] = mujoco.mass_matrix_and_bias(data, x, xd);
     const auto [ex_H, ex_bias] = fbv_dynamics(exported, x, xd);
     const auto [H, bias] = fbv_dynamics(original, x, xd);
     worst_H = std::max(worst_H, relative_error(mj_H, ex_H));

@@ -1,0 +1,42 @@
+// fbverify export-mjcf MODEL [--out FILE]: the model as a MuJoCo MJCF document (what
+// `fbverify simulate` loads), to stdout or a file.
+#include <fstream>
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "fbv/exit_codes.hpp"
+#include "fbv/io/input_error.hpp"
+#include "fbv/io/mjcf_export.hpp"
+
+namespace fbv::cli {
+namespace {
+
+struct ExportArgs {
+  std::string model, out;
+};
+
+int export_mjcf_command(const ExportArgs& a) {
+  const std::string xml = export_mjcf(load_robot_model(a.model));
+  if (a.out.empty()) {
+    std::cout << xml;
+    return exit_code::kSuccess;
+  }
+  std::ofstream file(a.out, std::ios::binary);
+  file << xml;
+  if (!file.flush()) throw InputError({a.out}, "cannot write the MJCF file: check the folder exists and is writable");
+  return exit_code::kSuccess;
+}
+
+}  // namespace
+
+void register_export_mjcf(CLI::App& app, CommandRunner& runner) {
+  auto* cmd = app.add_subcommand("export-mjcf",
+                                 "write the model as MuJoCo MJCF (rigid bodies only: add the suspension and "
+                                 "controller as generalized forces)");
+  static ExportArgs args;
+  cmd->add_option("model", args.model, "model file (YAML)")->required();
+  cmd->add_option("--out", args.out, "write to this file instead of stdout");
+  cmd->callback([&runner] { runner = [] { return guarded([] { return export_mjcf_command(args); }); }; });
+}
+
+}  // namespace fbv::cli

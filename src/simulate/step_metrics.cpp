@@ -1,0 +1,44 @@
+#include "fbv/simulate/step_metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace fbv {
+
+StepResponse step_response(std::span<const double> t, std::span<const double> x, double start, double target,
+                           double band) {
+  if (t.size() != x.size() || t.size() < 2) throw std::invalid_argument("step_response: need >= 2 samples of t and x");
+  const double step = target - start;
+  if (step == 0) throw std::invalid_argument("step_response: the target equals the start");
+  const double tolerance = band * std::fabs(step), direction = step > 0 ? 1.0 : -1.0;
+  const std::size_t n = t.size();
+  StepResponse r;
+  double integral = 0, peak = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double e = x[k] - target;
+    if (k > 0) {
+      const double previous = x[k - 1] - target;
+      integral += 0.5 * (t[k] - t[k - 1]) * (e * e + previous * previous);
+    }
+    peak = std::max(peak, e * direction);
+  }
+  r.rms_error = std::sqrt(integral / (t[n - 1] - t[0]));
+  r.overshoot_percent = 100 * peak / std::fabs(step);
+  // The last sample outside the band; the response settles where |e| crosses into it after that.
+  std::size_t last_outside = n;
+  for (std::size_t k = n; k-- > 0;)
+    if (std::fabs(x[k] - target) > tolerance) {
+      last_outside = k;
+      break;
+    }
+  if (last_outside == n) {
+    r.settling_time = t[0];
+  } else if (last_outside + 1 < n) {
+    const double a = std::fabs(x[last_outside] - target), b = std::fabs(x[last_outside + 1] - target);
+    r.settling_time = t[last_outside] + (t[last_outside + 1] - t[last_outside]) * (a - tolerance) / (a - b);
+  }
+  return r;
+}
+
+}  // namespace fbv

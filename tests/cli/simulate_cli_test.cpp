@@ -1,0 +1,81 @@
+// `fbverify simulate` and `fbverify export-mjcf` through the binary: a short Table II run on the
+// planar model (detuning K_D overshoots more), the CSV files, and the exported MJCF loading in
+// MuJoCo.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/run_fbverify.hpp"
+#include "fbv/exit_codes.hpp"
+#include "fbv/simulate/mujoco_model.hpp"
+
+namespace fbv::test {
+namespace {
+
+const std::string kPlanarGains = quoted(shipped_model("planar/gains-paper.yaml"));
+
+nlohmann::json simulate_json(const ScratchDir& dir, const std::string& options) {
+  const CommandResult r = run_fbverify(dir, "simulate " + kPlanarGains + " --targets 2 --duration 3 --json " + options);
+  EXPECT_EQ(r.exit_code, exit_code::kSuccess) << r.err;
+  return nlohmann::json::parse(r.out);
+}
+
+TEST(SimulateCli, ShortPlanarRunSettlesAndDetuningOvershootsMore) {
+  const ScratchDir dir;
+  const nlohmann::json tuned = simulate_json(dir, "--csv " + quoted(dir.path() / "csv"));
+  const nlohmann::json detuned = simulate_json(dir, "--detune 0.074");
+  const auto& s = tuned["summary"];
+  EXPECT_EQ(s["responses"], 4);
+  EXPECT_EQ(s["diverged"], 0);
+  EXPECT_EQ(s["left_domain"], 0);
+  EXPECT_GT(s["rms_error"].get<double>(), 0.0);
+  EXPECT_EQ(tuned["moves"].size(), 2u);
+  EXPECT_EQ(tuned["moves"][0]["joints"].size(), 2u);
+  EXPECT_GT(detuned["summary"]["overshoot_percent"].get<double>(), s["overshoot_percent"].get<double>());
+  EXPECT_EQ(detuned["kd_factor"], 0.074);
+  // One CSV per move: a header and one row per 0.1 ms step over 3 s.
+  const std::string csv = read_all(dir.path() / "csv" / "move-01.csv");
+  EXPECT_EQ(csv.rfind("t,y_r,q_R,q_A,q_B,y_r_error,q_R_error,q_A_error,q_B_error,a_hat_q_A,a_hat_q_B\n", 0), 0u);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 30002);
+}
+
+TEST(SimulateCli, TableOnStdoutAndGainsWithoutAlphaAreBadInput) {
+  const ScratchDir dir;
+  const CommandResult r = run_fbverify(dir, "simulate " + kPlanarGains + " --targets 2 --duration 2 --verbose");
+  EXPECT_EQ(r.exit_code, exit_code::kSuccess) << r.err;
+  for (const char* expected : {"move 1", "move 2", "average", "peak |q_R|", "settling (s)"})
+    EXPECT_NE(r.out.find(expected), std::string::npos) << expected << " in\n" << r.out;
+  const auto gains = dir.write("gains.yaml", "model: " + std::filesystem::absolute(shipped_model("planar/model.yaml")).string() +
+                                                 "\nK_P: 161.3\nK_I: 45\nK_D: 47.3\n");
+  const CommandResult no_alpha = run_fbverify(dir, "simulate " + quoted(gains));
+  EXPECT_EQ(no_alpha.exit_code, exit_code::kBadInput);
+  EXPECT_NE(no_alpha.err.find("no alpha"), std::string::npos) << no_alpha.err;
+}
+
+// The convergence check of docs/simulation.md on a short run: halving the 0.1 ms step changes
+// the metrics by < 1%.
+TEST(SimulateCli, HalvingTheStepChangesTheMetricsByLessThanOnePercent) {
+  const ScratchDir dir;
+  const CommandResult r =
+      run_fbverify(dir, "simulate " + kPlanarGains + " --targets 1 --duration 2 --check-step --json");
+  EXPECT_EQ(r.exit_code, exit_code::kSuccess) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["step_check_passed"], true);
+  ASSERT_GE(j["step_check"].size(), 4u);
+  for (const auto& m : j["step_check"]) EXPECT_LT(m["relative_change"].get<double>(), 0.01) << m.dump();
+}
+
+TEST(ExportMjcfCli, WritesTheModelMujocoLoads) {
+  const ScratchDir dir;
+  const auto file = dir.path() / "rover.xml";
+  const CommandResult r = run_fbverify(dir, "export-mjcf " + quoted(shipped_model("rover/model.yaml")) + " --out " + quoted(file));
+  ASSERT_EQ(r.exit_code, exit_code::kSuccess) << r.err;
+  const RobotModel robot = load_robot_model(shipped_model("rover/model.yaml"));
+  const MujocoModel mujoco(robot, read_all(file));
+  EXPECT_EQ(mujoco.nq(), 6);
+  const CommandResult to_stdout = run_fbverify(dir, "export-mjcf " + quoted(shipped_model("rover/model.yaml")));
+  EXPECT_EQ(to_stdout.out, read_all(file));
+}
+
+}  // namespace
+}  // namespace fbv::test
