@@ -13,14 +13,15 @@
 #include "fbv/exit_codes.hpp"
 #include "fbv/io/input_error.hpp"
 #include "fbv/simulate/experiment.hpp"
+#include "fbv/simulate/figures.hpp"
 
 namespace fbv::cli {
 namespace {
 
 struct SimulateArgs {
-  std::string gains, model, csv;
+  std::string gains, model, csv, svg, title;
   int targets = 36;
-  double duration = 10, detune = 1, time_step = kDefaultTimeStep;
+  double duration = 10, detune = 1, time_step = kDefaultTimeStep, sample_period = 0.01;
   std::uint64_t seed = 1;
   bool verbose = false, json = false, check_step = false;
   IntegralStart integral_start = IntegralStart::kAdaptiveZero;
@@ -32,7 +33,7 @@ struct Run {
 };
 
 Run run(const RobotModel& robot, const MujocoModel& mujoco, const PidController& controller,
-        const std::vector<Scenario>& scenarios, const SimulationOptions& options, bool keep) {
+        const std::vector<Scenario>& scenarios, const SimulationOptions& options, int keep) {
   Run r;
   r.results = run_scenarios(robot, mujoco, controller, scenarios, options, keep);
   r.summary = summarize(robot, r.results);
@@ -156,7 +157,7 @@ nlohmann::json result_json(const RobotModel& robot, const SimulateArgs& a, const
   return j;
 }
 
-// One file per move: t, then every coordinate, its error (active: x - x_d; passive: x - x_p* at
+// One file per move (every --sample-period): t, then every coordinate, its error (active: x - x_d; passive: x - x_p* at
 // the target) and a^ per active joint.
 void write_csv(const RobotModel& robot, const std::filesystem::path& dir, const std::vector<Scenario>& scenarios,
                const std::vector<ScenarioResult>& results) {
@@ -182,6 +183,19 @@ void write_csv(const RobotModel& robot, const std::filesystem::path& dir, const 
     }
     if (!out.flush()) throw InputError({file.string()}, "cannot write: check the --csv folder is writable");
   }
+}
+
+void write_text(const std::filesystem::path& file, const std::string& text) {
+  std::ofstream out(file, std::ios::binary);
+  out << text;
+  if (!out.flush()) throw InputError({file.string()}, "cannot write: check the --svg folder exists and is writable");
+}
+
+void write_figures(const RobotModel& robot, const SimulateArgs& a, const std::vector<Scenario>& scenarios,
+                   const std::vector<ScenarioResult>& results) {
+  const std::string what = a.title.empty() ? fmt::format("{}, K_D x {:g}", robot.name, a.detune) : a.title;
+  write_text(a.svg + "-joints.svg", joint_error_figure(robot, scenarios, results, what + ": active joint errors"));
+  write_text(a.svg + "-base.svg", base_angle_figure(robot, results, what + ": base angle errors"));
 }
 
 // Halving the step: the metrics must change by less than kStepConvergenceTolerance.
@@ -215,8 +229,11 @@ int simulate_command(const SimulateArgs& a) {
   SimulationOptions options;
   options.time_step = a.time_step;
   options.duration = a.duration;
-  const Run r = run(robot, mujoco, controller, scenarios, options, !a.csv.empty());
+  const bool keep = !a.csv.empty() || !a.svg.empty();
+  const Run r = run(robot, mujoco, controller, scenarios, options,
+                    keep ? std::max(1L, std::lround(a.sample_period / a.time_step)) : 0);
   if (!a.csv.empty()) write_csv(robot, a.csv, scenarios, r.results);
+  if (!a.svg.empty()) write_figures(robot, a, scenarios, r.results);
   bool ok = r.summary.diverged == 0;
   nlohmann::json j;
   if (a.json) j = result_json(robot, a, controller, scenarios, r);
@@ -224,7 +241,7 @@ int simulate_command(const SimulateArgs& a) {
   if (a.check_step) {
     SimulationOptions half = options;
     half.time_step /= 2;
-    ok = print_step_check(robot, a, r, run(robot, mujoco, controller, scenarios, half, false), a.json ? &j : nullptr) && ok;
+    ok = print_step_check(robot, a, r, run(robot, mujoco, controller, scenarios, half, 0), a.json ? &j : nullptr) && ok;
   }
   if (a.json) std::cout << j.dump(2) << "\n";
   return ok ? exit_code::kSuccess : exit_code::kNotCertified;
@@ -243,9 +260,13 @@ void register_simulate(CLI::App& app, CommandRunner& runner) {
   cmd->add_option("--duration", args.duration, "simulated seconds per move (default 10)")->check(CLI::PositiveNumber);
   cmd->add_option("--detune", args.detune, "scale K_D by this factor (the paper's \"not tuned\": 0.074)")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--time-step", args.time_step, "RK4 step, s (default 0.0001)")->check(CLI::PositiveNumber);
+  cmd->add_option("--time-step", args.time_step, "RK4 step, s (default 0.0002)")->check(CLI::PositiveNumber);
   cmd->add_option("--seed", args.seed, "seed of the targets (default 1)");
   cmd->add_option("--csv", args.csv, "write one CSV per move (time series) into this folder");
+  cmd->add_option("--svg", args.svg, "write Fig. 6-style plots PREFIX-joints.svg and PREFIX-base.svg");
+  cmd->add_option("--title", args.title, "title of the plots (default: model name and K_D factor)");
+  cmd->add_option("--sample-period", args.sample_period, "time between the CSV rows and plot points, s (default 0.01)")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--integral-start", args.integral_start,
                   "a_hat: a^(0) = 0, the paper's (default); pid: the PID integral (6) starts at 0")
       ->transform(CLI::CheckedTransformer(std::map<std::string, IntegralStart>{

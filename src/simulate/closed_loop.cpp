@@ -71,7 +71,7 @@ std::vector<ClosedLoopState> ClosedLoop::simulate(const ClosedLoopState& initial
   const double h = options.time_step;
   const long steps = std::lround(options.duration / h);
   std::vector<ClosedLoopState> trajectory{unpack(initial.t, y)};
-  trajectory.reserve(steps / options.record_every + 2);
+  trajectory.reserve(steps + 1);
   MujocoModel::Data data(mujoco_);
   for (long k = 1; k <= steps; ++k) {
     const Eigen::VectorXd k1 = derivative(data, y);
@@ -79,10 +79,9 @@ std::vector<ClosedLoopState> ClosedLoop::simulate(const ClosedLoopState& initial
     const Eigen::VectorXd k3 = derivative(data, y + h / 2 * k2);
     const Eigen::VectorXd k4 = derivative(data, y + h * k3);
     y += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
-    const bool finite = y.allFinite();
     // t from the step count, not by accumulation: the same instants at every step size.
-    if (k % options.record_every == 0 || k == steps || !finite) trajectory.push_back(unpack(initial.t + k * h, y));
-    if (!finite) break;
+    trajectory.push_back(unpack(initial.t + k * h, y));
+    if (!y.allFinite()) break;
   }
   return trajectory;
 }

@@ -28,8 +28,8 @@ std::vector<double> column(const std::vector<ClosedLoopState>& trajectory, int c
   return v;
 }
 
-ScenarioResult score(const RobotModel& robot, const Scenario& scenario, std::vector<ClosedLoopState> trajectory,
-                     bool keep_trajectory) {
+ScenarioResult score(const RobotModel& robot, const Scenario& scenario, const std::vector<ClosedLoopState>& trajectory,
+                     int keep_every) {
   const int np = robot.n_passive;
   ScenarioResult r;
   r.passive_equilibrium = base_equilibrium(robot, scenario.target);
@@ -45,7 +45,9 @@ ScenarioResult score(const RobotModel& robot, const Scenario& scenario, std::vec
     for (int j = 0; j < robot.n_active; ++j)
       r.joints.push_back(step_response(t, column(trajectory, np + j), scenario.initial.x[np + j], scenario.target[j]));
   }
-  if (keep_trajectory) r.trajectory = std::move(trajectory);
+  if (keep_every > 0)
+    for (std::size_t k = 0; k < trajectory.size(); ++k)
+      if (k % keep_every == 0 || k + 1 == trajectory.size()) r.trajectory.push_back(trajectory[k]);
   return r;
 }
 
@@ -114,13 +116,13 @@ std::vector<Scenario> step_scenarios(const RobotModel& robot, const PidControlle
 
 std::vector<ScenarioResult> run_scenarios(const RobotModel& robot, const MujocoModel& mujoco,
                                           const PidController& controller, const std::vector<Scenario>& scenarios,
-                                          const SimulationOptions& options, bool keep_trajectories) {
+                                          const SimulationOptions& options, int keep_every) {
   std::vector<ScenarioResult> results(scenarios.size());
   tbb::parallel_for(std::size_t(0), scenarios.size(), [&](std::size_t k) {
     PidController c = controller;
     c.target = scenarios[k].target;
     const ClosedLoop loop(robot, mujoco, std::move(c));
-    results[k] = score(robot, scenarios[k], loop.simulate(scenarios[k].initial, options), keep_trajectories);
+    results[k] = score(robot, scenarios[k], loop.simulate(scenarios[k].initial, options), keep_every);
   });
   return results;
 }

@@ -20,9 +20,10 @@ nlohmann::json simulate_json(const ScratchDir& dir, const std::string& options) 
   return nlohmann::json::parse(r.out);
 }
 
-TEST(SimulateCli, ShortPlanarRunSettlesAndDetuningOvershootsMore) {
+TEST(SimulateCli, ShortPlanarRunWritesCsvAndFiguresAndDetuningOvershootsMore) {
   const ScratchDir dir;
-  const nlohmann::json tuned = simulate_json(dir, "--csv " + quoted(dir.path() / "csv"));
+  const nlohmann::json tuned =
+      simulate_json(dir, "--csv " + quoted(dir.path() / "csv") + " --svg " + quoted(dir.path() / "fig"));
   const nlohmann::json detuned = simulate_json(dir, "--detune 0.074");
   const auto& s = tuned["summary"];
   EXPECT_EQ(s["responses"], 4);
@@ -33,10 +34,15 @@ TEST(SimulateCli, ShortPlanarRunSettlesAndDetuningOvershootsMore) {
   EXPECT_EQ(tuned["moves"][0]["joints"].size(), 2u);
   EXPECT_GT(detuned["summary"]["overshoot_percent"].get<double>(), s["overshoot_percent"].get<double>());
   EXPECT_EQ(detuned["kd_factor"], 0.074);
-  // One CSV per move: a header and one row per 0.1 ms step over 3 s.
+  // One CSV per move: a header and one row per 10 ms over 3 s; two figures.
   const std::string csv = read_all(dir.path() / "csv" / "move-01.csv");
   EXPECT_EQ(csv.rfind("t,y_r,q_R,q_A,q_B,y_r_error,q_R_error,q_A_error,q_B_error,a_hat_q_A,a_hat_q_B\n", 0), 0u);
-  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 30002);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 302);
+  for (const char* figure : {"fig-joints.svg", "fig-base.svg"}) {
+    const std::string svg = read_all(dir.path() / figure);
+    EXPECT_EQ(svg.rfind("<svg", 0), 0u) << figure;
+    EXPECT_NE(svg.find(std::string(figure) == "fig-joints.svg" ? ">q_A<" : ">q_R<"), std::string::npos) << figure;
+  }
 }
 
 TEST(SimulateCli, TableOnStdoutAndGainsWithoutAlphaAreBadInput) {
@@ -52,7 +58,7 @@ TEST(SimulateCli, TableOnStdoutAndGainsWithoutAlphaAreBadInput) {
   EXPECT_NE(no_alpha.err.find("no alpha"), std::string::npos) << no_alpha.err;
 }
 
-// The convergence check of docs/simulation.md on a short run: halving the 0.1 ms step changes
+// The convergence check of docs/simulation.md on a short run: halving the 0.2 ms step changes
 // the metrics by < 1%.
 TEST(SimulateCli, HalvingTheStepChangesTheMetricsByLessThanOnePercent) {
   const ScratchDir dir;

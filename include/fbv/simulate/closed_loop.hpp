@@ -23,8 +23,10 @@
 // The step: the fastest closed-loop mode is the damping of the lightest arm link, |eig(H^-1 B)|
 // with B = diag(B_s, K_D), up to ~8900 1/s for the rover with the paper's gains (~5100 for the
 // planar model; the maximum over 20000 states sampled in D). RK4 is stable for h |lambda| < 2.78
-// (1 ms diverges on both models), and 0.1 ms keeps h |lambda| <= 0.9. `simulate --check-step`
-// reruns at half the step (docs/simulation.md).
+// (1 ms diverges on both models, 0.5 ms on the rover); 0.2 ms keeps h |lambda| <= 1.8 and the
+// fast modes, which decay in well under 1 ms, decay in the simulation too. Accuracy is what
+// `simulate --check-step` measures: halving the step changes the metrics by < 1%
+// (docs/simulation.md).
 #pragma once
 
 #include <Eigen/Core>
@@ -54,12 +56,11 @@ struct ClosedLoopState {
   Eigen::VectorXd x, xd, a_hat;  // n, n, n_a
 };
 
-inline constexpr double kDefaultTimeStep = 1e-4;  // s
+inline constexpr double kDefaultTimeStep = 2e-4;  // s
 
 struct SimulationOptions {
   double time_step = kDefaultTimeStep;
-  double duration = 10;     // s
-  int record_every = 1;     // keep every k-th step (the first and last state are always kept)
+  double duration = 10;  // s
 };
 
 // -K_s(x_p) x_p - B_s(x_p) xd_p + w on the passive coordinates (see above).
@@ -73,8 +74,8 @@ class ClosedLoop {
 
   // d/dt (x, xd, a^) at a state (x, xd, a^ stacked).
   Eigen::VectorXd derivative(MujocoModel::Data& data, const Eigen::VectorXd& y) const;
-  // The trajectory from `initial` (any state: rest, a sampled region point, ...); stops early,
-  // after recording it, at the first state that is not finite.
+  // The state after every step from `initial` (any state: rest, a sampled region point, ...);
+  // stops early, after recording it, at the first state that is not finite.
   std::vector<ClosedLoopState> simulate(const ClosedLoopState& initial, const SimulationOptions& options) const;
 
  private:

@@ -55,14 +55,15 @@ struct ScenarioResult {
   Eigen::VectorXd peak_passive;         // max_t |x_p,i(t)| from the preloaded rest position
   bool left_domain = false;             // some recorded state outside the domain D
   bool diverged = false;                // the state became non-finite
-  std::vector<ClosedLoopState> trajectory;  // only when asked for
+  std::vector<ClosedLoopState> trajectory;  // every keep_every-th step and the last, if asked for
 };
 
 // Runs every scenario with `controller`'s gains (its target replaced by each scenario's), in
-// parallel; results in scenario order.
+// parallel; results in scenario order. The metrics use every step; keep_every > 0 keeps every
+// keep_every-th state (for CSV files and plots).
 std::vector<ScenarioResult> run_scenarios(const RobotModel& robot, const MujocoModel& mujoco,
                                           const PidController& controller, const std::vector<Scenario>& scenarios,
-                                          const SimulationOptions& options, bool keep_trajectories);
+                                          const SimulationOptions& options, int keep_every = 0);
 
 // Table II's row: means over every (scenario, active joint) step response, the settling time
 // over the settled ones; the passive peaks' mean and maximum over the scenarios.
