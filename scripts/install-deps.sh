@@ -10,6 +10,7 @@ packages=(
   libtinyxml-dev libgtest-dev libgmock-dev libbenchmark-dev
   libmpfr-dev libmpfi-dev libgmp-dev
   liborocos-kdl-dev libmujoco-dev libnlopt-dev
+  jq  # scripts/simulation-docs.sh
 )
 
 if [ "$(id -u)" -ne 0 ]; then
