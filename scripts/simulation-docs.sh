@@ -5,27 +5,34 @@
 # by < 1%). Needs jq. About 15 CPU-minutes; TBB uses every core.
 #
 # Environment (defaults in brackets):
-#   BUILD_DIR [build]  a configured build directory (fbverify is built in it)
-#   DURATION  [15]     simulated seconds per move
+#   BUILD_DIR  [build]  a configured build directory (fbverify is built in it); the runs' JSON
+#                       results are kept in BUILD_DIR/simulation-docs/
+#   DURATION   [15]     simulated seconds per move
+#   CHECK_STEP [1]      0: skip the rerun at half the step (a third of the time)
+#   REUSE      [0]      1: only rewrite docs/simulation.md from the kept JSON results
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 BUILD_DIR=${BUILD_DIR:-build}
 DURATION=${DURATION:-15}
+CHECK_STEP=${CHECK_STEP:-1}
+REUSE=${REUSE:-0}
 OUT=docs/simulation.md
-cmake --build "$BUILD_DIR" -j"$(nproc)" --target fbverify >/dev/null
 fbv="$BUILD_DIR/fbverify"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-mkdir -p docs/figures
+tmp="$BUILD_DIR/simulation-docs"
+mkdir -p docs/figures "$tmp"
 status=0
+check_option=()
+[ "$CHECK_STEP" = 1 ] && check_option=(--check-step)
 
 # run NAME GAINS KD_FACTOR TITLE: JSON in $tmp/NAME.json, figures docs/figures/sim-NAME-*.svg
 run() {
+  [ "$REUSE" = 1 ] && return
   echo "simulation-docs: $1" >&2
-  "$fbv" simulate "$2" --duration "$DURATION" --detune "$3" --check-step --json \
+  "$fbv" simulate "$2" --duration "$DURATION" --detune "$3" "${check_option[@]}" --json \
     --svg "docs/figures/sim-$1" --sample-period 0.05 --title "$4" >"$tmp/$1.json" || status=1
 }
+[ "$REUSE" = 1 ] || cmake --build "$BUILD_DIR" -j"$(nproc)" --target fbverify >/dev/null
 run rover-tuned models/rover/gains-paper.yaml 1 "rover, tuned (eq. 62)"
 run rover-not-tuned models/rover/gains-paper.yaml 0.074 "rover, not tuned (K_D at 7.4%)"
 run planar-tuned models/planar/gains-paper.yaml 1 "planar, tuned (Table I)"
@@ -33,14 +40,14 @@ run planar-not-tuned models/planar/gains-paper.yaml 0.074 "planar, not tuned (K_
 
 # row NAME LABEL: one Table II row (averages over every move and active joint).
 row() {
-  jq -r --arg label "$2" 'def f(n; d): if n == null then "-" else ((n * pow(10; d) | round) / pow(10; d) | tostring) end;
-    .summary as $s | "| \($label) | \(f($s.rms_error; 3)) | \(f($s.settling_time; 2)) | \(f($s.overshoot_percent; 3)) | "
+  jq -r --arg name "$2" 'def f(n; d): if n == null then "-" else ((n * pow(10; d) | round) / pow(10; d) | tostring) end;
+    .summary as $s | "| \($name) | \(f($s.rms_error; 3)) | \(f($s.settling_time; 2)) | \(f($s.overshoot_percent; 3)) | "
     + ([$s.mean_peak_passive | to_entries[] | "\(.key) \(f(.value; 4))"] | join(", "))
     + " | \($s.unsettled)/\($s.responses) | \($s.left_domain) |"' "$tmp/$1.json"
 }
 # check NAME: the largest relative change of a metric when the step is halved.
 check() {
-  jq -r '"\([.step_check[].relative_change] | max * 100 | . * 1000 | round / 1000)% (\(if .step_check_passed then "passed" else "FAILED" end))"' "$tmp/$1.json"
+  jq -r 'if .step_check then "\([.step_check[].relative_change] | max * 100 | . * 1000 | round / 1000)% (\(if .step_check_passed then "passed" else "FAILED" end))" else "not run (CHECK_STEP=0)" end' "$tmp/$1.json"
 }
 start() { jq -r '.moves[0].start | to_entries | map("\(.key) = \(.value * 10000 | round / 10000)") | join(", ")' "$tmp/$1.json"; }
 
@@ -140,8 +147,8 @@ the target; heights are left out, as in the paper's figure).
   passive domain (see the comments in models/rover/gains-certified.yaml). The simulation shows
   how they behave, not that they are proven stable.
 
-Regenerate with `scripts/simulation-docs.sh` (DURATION=DURATION_S).
+Regenerate with `scripts/simulation-docs.sh` (DURATION=DURATION_S; here CHECK_STEP=CHECK_STEP_VALUE).
 TEXT
-} | sed "s/DURATION_S/$DURATION/g" >"$OUT"
+} | sed -e "s/DURATION_S/$DURATION/g" -e "s/CHECK_STEP_VALUE/$CHECK_STEP/g" >"$OUT"
 echo "simulation-docs: wrote $OUT and docs/figures/sim-*.svg" >&2
 exit $status
