@@ -12,6 +12,7 @@ packages=(
   # runtime libraries libmpfi0, libmpfr6 and libgmp10 with them.
   libmpfr-dev libmpfi-dev libgmp-dev
   liborocos-kdl-dev libmujoco-dev libnlopt-dev
+  jq  # scripts/simulation-docs.sh
 )
 
 if [ "$(id -u)" -ne 0 ]; then

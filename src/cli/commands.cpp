@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "fbv/certify/conditions.hpp"
+#include "fbv/certify/gains.hpp"
 #include "fbv/exit_codes.hpp"
 #include "fbv/io/input_error.hpp"
 
@@ -23,6 +24,8 @@ void register_commands(CLI::App& app) {
   register_report(app, g_runner);
   register_tune(app, g_runner);
   register_region(app, g_runner);
+  register_export_mjcf(app, g_runner);
+  register_simulate(app, g_runner);
 }
 
 int run_selected(CLI::App& app) {
@@ -49,6 +52,14 @@ void add_search_options(CLI::App* cmd, SearchArgs& a) {
   cmd->add_flag("--quiet", a.quiet, "no progress line");
 }
 
+std::filesystem::path model_of_gains(const std::string& gains_file, const std::string& model_option) {
+  if (!model_option.empty()) return model_option;
+  const auto from_gains = model_path_of_gains(gains_file);
+  if (!from_gains)
+    throw InputError({gains_file}, "no model: add `model: path/to/model.yaml` to the gains file or pass --model");
+  return *from_gains;
+}
+
 ConstantsOptions constants_options(const SearchArgs& a, bool json) {
   ConstantsOptions o;
   o.relative_gap = a.gap;
@@ -61,13 +72,7 @@ ConstantsOptions constants_options(const SearchArgs& a, bool json) {
 
 GainsOnModel load_gains_on_model(const std::string& gains_file, const std::string& model_file,
                                  const ConstantsOptions& options) {
-  std::filesystem::path model_path = model_file;
-  if (model_path.empty()) {
-    const auto from_gains = model_path_of_gains(gains_file);
-    if (!from_gains)
-      throw InputError({gains_file}, "no model: add `model: path/to/model.yaml` to the gains file or pass --model");
-    model_path = *from_gains;
-  }
+  const std::filesystem::path model_path = model_of_gains(gains_file, model_file);
   GainsOnModel g{load_robot_model(model_path), {}, {}, 1.0, Interval(1.0), false};
   g.gains = load_gains(gains_file, g.robot);
   if (g.robot.n_passive == 0)

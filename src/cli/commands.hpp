@@ -2,6 +2,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <functional>
 
 #include "fbv/certify/gains.hpp"
@@ -45,6 +46,9 @@ struct GainsOnModel {
 GainsOnModel load_gains_on_model(const std::string& gains_file, const std::string& model_file,
                                  const ConstantsOptions& options);
 
+// The model a gains file is for: `model_option` (--model) if given, else the file's `model:`.
+std::filesystem::path model_of_gains(const std::string& gains_file, const std::string& model_option);
+
 // One registration per command file.
 void register_selftest(CLI::App& app, CommandRunner& runner);
 void register_info(CLI::App& app, CommandRunner& runner);
@@ -55,5 +59,7 @@ void register_check(CLI::App& app, CommandRunner& runner);
 void register_report(CLI::App& app, CommandRunner& runner);
 void register_tune(CLI::App& app, CommandRunner& runner);
 void register_region(CLI::App& app, CommandRunner& runner);
+void register_export_mjcf(CLI::App& app, CommandRunner& runner);
+void register_simulate(CLI::App& app, CommandRunner& runner);
 
 }  // namespace fbv::cli
