@@ -15,7 +15,7 @@ namespace {
 const std::string kPlanarGains = quoted(shipped_model("planar/gains-paper.yaml"));
 
 nlohmann::json simulate_json(const ScratchDir& dir, const std::string& options) {
-  const Run r = run_fbverify(dir, "simulate " + kPlanarGains + " --targets 2 --duration 3 --json " + options);
+  const test::Run r = run_fbverify(dir, "simulate " + kPlanarGains + " --targets 2 --duration 3 --json " + options);
   EXPECT_EQ(r.exit_code, exit_code::kSuccess) << r.err;
   return nlohmann::json::parse(r.out);
 }
@@ -47,13 +47,13 @@ TEST(SimulateCli, ShortPlanarRunWritesCsvAndFiguresAndDetuningOvershootsMore) {
 
 TEST(SimulateCli, TableOnStdoutAndGainsWithoutAlphaAreBadInput) {
   const ScratchDir dir;
-  const Run r = run_fbverify(dir, "simulate " + kPlanarGains + " --targets 2 --duration 2 --verbose");
+  const test::Run r = run_fbverify(dir, "simulate " + kPlanarGains + " --targets 2 --duration 2 --verbose");
   EXPECT_EQ(r.exit_code, exit_code::kSuccess) << r.err;
   for (const char* expected : {"move 1", "move 2", "average", "peak |q_R|", "settling (s)"})
     EXPECT_NE(r.out.find(expected), std::string::npos) << expected << " in\n" << r.out;
   const auto gains = dir.write("gains.yaml", "model: " + std::filesystem::absolute(shipped_model("planar/model.yaml")).string() +
                                                  "\nK_P: 161.3\nK_I: 45\nK_D: 47.3\n");
-  const Run no_alpha = run_fbverify(dir, "simulate " + quoted(gains));
+  const test::Run no_alpha = run_fbverify(dir, "simulate " + quoted(gains));
   EXPECT_EQ(no_alpha.exit_code, exit_code::kBadInput);
   EXPECT_NE(no_alpha.err.find("no alpha"), std::string::npos) << no_alpha.err;
 }
@@ -62,7 +62,7 @@ TEST(SimulateCli, TableOnStdoutAndGainsWithoutAlphaAreBadInput) {
 // the metrics by < 1%.
 TEST(SimulateCli, HalvingTheStepChangesTheMetricsByLessThanOnePercent) {
   const ScratchDir dir;
-  const Run r =
+  const test::Run r =
       run_fbverify(dir, "simulate " + kPlanarGains + " --targets 1 --duration 2 --check-step --json");
   EXPECT_EQ(r.exit_code, exit_code::kSuccess) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
@@ -74,12 +74,12 @@ TEST(SimulateCli, HalvingTheStepChangesTheMetricsByLessThanOnePercent) {
 TEST(ExportMjcfCli, WritesTheModelMujocoLoads) {
   const ScratchDir dir;
   const auto file = dir.path() / "rover.xml";
-  const Run r = run_fbverify(dir, "export-mjcf " + quoted(shipped_model("rover/model.yaml")) + " --out " + quoted(file));
+  const test::Run r = run_fbverify(dir, "export-mjcf " + quoted(shipped_model("rover/model.yaml")) + " --out " + quoted(file));
   ASSERT_EQ(r.exit_code, exit_code::kSuccess) << r.err;
   const RobotModel robot = load_robot_model(shipped_model("rover/model.yaml"));
   const MujocoModel mujoco(robot, read_all(file));
   EXPECT_EQ(mujoco.nq(), 6);
-  const Run to_stdout = run_fbverify(dir, "export-mjcf " + quoted(shipped_model("rover/model.yaml")));
+  const test::Run to_stdout = run_fbverify(dir, "export-mjcf " + quoted(shipped_model("rover/model.yaml")));
   EXPECT_EQ(to_stdout.out, read_all(file));
 }
 
