@@ -107,10 +107,8 @@ EOF
   bound of a different quantity than our spectral-norm k_g; their maxG includes the weight along z
   that the preload cancels in ours; their kK, kB differ from ours by more than the n_p factor of
   (27)–(28) (a different definition or units on their side; not investigated here).
-- The scaling benchmark of the issue (rover base with 2..6 active joints, time to gap 1e-3 versus
-  dimension, thread scaling 1→2) was **skipped**: optional, and not meaningful within this run's time
-  budget on a shared 2-core machine. `benchmarks/constants_bench.cpp` reports 1-thread vs all-thread
-  times per constant in the meantime.
+- The scaling benchmark (rover base with 2..6 active joints, thread scaling 1→2) is its own
+  script: `scripts/scaling-benchmark.sh` writes `benchmarks/results/scaling.md`.
 EOF
 } >"$OUT"
 
