@@ -231,4 +231,10 @@ std::optional<double> choose_suspension_alpha(const ConditionConstants& c) {
   return best_alpha(c, unit, [](const ConditionResult& r) { return r.id == "48" || r.id == "49" || r.id == "50"; });
 }
 
+AlphaOfGains alpha_of_gains(const ConditionConstants& c, const Gains& gains) {
+  if (gains.alpha) return {gains.alpha->midpoint(), *gains.alpha, false};
+  const double alpha = choose_alpha(c, gains).value_or(1.0);
+  return {alpha, Interval(alpha), true};
+}
+
 }  // namespace fbv

@@ -8,13 +8,10 @@ GainsVerdict certify_gains(const RobotModel& robot, const Gains& gains, const Co
   GainsVerdict v;
   v.report = compute_constants(robot, options, constants_the_conditions_use());
   const ConditionConstants constants = condition_constants(v.report);
-  if (gains.alpha) {
-    v.alpha = gains.alpha->midpoint();
-  } else {
-    v.alpha = choose_alpha(constants, gains).value_or(1.0);
-    v.alpha_chosen = true;
-  }
-  v.alpha_enclosure = gains.alpha ? *gains.alpha : Interval(v.alpha);
+  const AlphaOfGains alpha = alpha_of_gains(constants, gains);
+  v.alpha = alpha.alpha;
+  v.alpha_enclosure = alpha.enclosure;
+  v.alpha_chosen = alpha.chosen;
   v.conditions = evaluate_conditions(constants, gains, v.alpha_enclosure);
   v.verdict = verdict_of(v.conditions);
   return v;

@@ -78,14 +78,10 @@ GainsOnModel load_gains_on_model(const std::string& gains_file, const std::strin
   if (g.robot.n_passive == 0)
     throw InputError({model_path.string()}, "the model has no passive coordinates: conditions (48)-(50) need a suspension");
   g.report = compute_constants(g.robot, options);
-  if (g.gains.alpha) {
-    g.alpha = g.gains.alpha->midpoint();
-    g.alpha_enclosure = *g.gains.alpha;
-  } else {
-    g.alpha = choose_alpha(condition_constants(g.report), g.gains).value_or(1.0);
-    g.alpha_enclosure = Interval(g.alpha);
-    g.alpha_chosen = true;
-  }
+  const AlphaOfGains alpha = alpha_of_gains(condition_constants(g.report), g.gains);
+  g.alpha = alpha.alpha;
+  g.alpha_enclosure = alpha.enclosure;
+  g.alpha_chosen = alpha.chosen;
   return g;
 }
 

@@ -4,20 +4,12 @@
 
 #include <cmath>
 
+#include "certify/example_constants.hpp"
+
 namespace fbv {
 namespace {
 
-// Point constants: the conditions are then decided exactly by the arithmetic.
-ConditionConstants point_constants() {
-  ConditionConstants c;
-  c.lambda_max_H = Interval(26.0);
-  c.k_g = Interval(13.0);
-  c.k_K = Interval(250.0);
-  c.k_x = Interval(0.07);
-  c.K_min = Interval(128.0);
-  c.B_min = Interval(40.0);
-  return c;
-}
+using test::point_constants;
 
 Gains scalar_gains(double p, double i, double d, int n = 3) {
   RoundingScope rounding;

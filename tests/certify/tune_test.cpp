@@ -5,35 +5,14 @@
 #include <cmath>
 #include <random>
 
+#include "certify/example_constants.hpp"
 #include "fbv/io/input_error.hpp"
 
 namespace fbv {
 namespace {
 
-// Point constants (as in conditions_test.cpp): the conditions are decided exactly.
-ConditionConstants point_constants() {
-  ConditionConstants c;
-  c.lambda_max_H = Interval(26.0);
-  c.k_g = Interval(13.0);
-  c.k_K = Interval(250.0);
-  c.k_x = Interval(0.07);
-  c.K_min = Interval(128.0);
-  c.B_min = Interval(40.0);
-  return c;
-}
-
-// The same constants as certified enclosures of some width: [witness, proven bound] for the
-// suprema, [proven bound, witness] for the infima.
-ConditionConstants enclosed_constants() {
-  ConditionConstants c = point_constants();
-  c.lambda_max_H = Interval(26.0, 26.1);
-  c.k_g = Interval(13.0, 14.0);
-  c.k_K = Interval(250.0, 251.0);
-  c.k_x = Interval(0.07, 0.0702);
-  c.K_min = Interval(127.5, 128.0);
-  c.B_min = Interval(39.8, 40.0);
-  return c;
-}
+using test::enclosed_constants;
+using test::point_constants;
 
 Gains scalar_gains(const Interval& p, const Interval& i, const Interval& d) {
   RoundingScope rounding;

@@ -6,19 +6,12 @@
 #include <fstream>
 #include <sstream>
 
+#include "certify/example_constants.hpp"
+
 namespace fbv {
 namespace {
 
-ConditionConstants constants() {
-  ConditionConstants c;
-  c.lambda_max_H = Interval(26.0, 26.1);
-  c.k_g = Interval(13.0, 14.0);
-  c.k_K = Interval(250.0, 251.0);
-  c.k_x = Interval(0.07, 0.0702);
-  c.K_min = Interval(127.5, 128.0);
-  c.B_min = Interval(39.8, 40.0);
-  return c;
-}
+ConditionConstants constants() { return test::enclosed_constants(); }
 
 std::vector<std::vector<double>> read_csv(const std::filesystem::path& file, std::string& header) {
   std::ifstream in(file);

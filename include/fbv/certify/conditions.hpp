@@ -61,6 +61,15 @@ Verdict verdict_of(const std::vector<ConditionResult>& conditions);
 // The alpha to certify with when the gains do not fix one: the point of the proven range (50)
 // that maximises the smallest relative margin of the deciding conditions.
 std::optional<double> choose_alpha(const ConditionConstants& c, const Gains& gains);
+
+// The alpha a gains file is certified with: its own `alpha:` (an enclosure of the decimal), else
+// choose_alpha's (1 when the range (50) is not proven non-empty), marked as chosen.
+struct AlphaOfGains {
+  double alpha = 1.0;
+  Interval enclosure{1.0};
+  bool chosen = false;
+};
+AlphaOfGains alpha_of_gains(const ConditionConstants& c, const Gains& gains);
 // The same rule before there are gains (fbverify tune): only the conditions that do not depend
 // on them count, (48), (49) and (50), so the alpha leaves the most room to the suspension.
 std::optional<double> choose_suspension_alpha(const ConditionConstants& c);
