@@ -14,6 +14,7 @@ namespace {
 struct ConstantsArgs {
   std::string model;
   SearchArgs search;
+  std::vector<std::string> only;
   bool json = false;
 };
 
@@ -26,7 +27,7 @@ std::string witness_text(const CertifiedConstant& c) {
 int constants(const ConstantsArgs& a) {
   const RobotModel robot = load_robot_model(a.model);
   const ConstantsReport report =
-      compute_constants(robot, constants_options(a.search, a.json));
+      compute_constants(robot, constants_options(a.search, a.json), a.only);
   if (a.json) {
     std::cout << constants_to_json(report).dump(2) << "\n";
     return exit_code::kSuccess;
@@ -49,6 +50,8 @@ void register_constants(CLI::App& app, CommandRunner& runner) {
   static ConstantsArgs args;
   cmd->add_option("model", args.model, "model file (YAML)")->required();
   add_search_options(cmd, args.search);
+  cmd->add_option("--only", args.only, "compute only these constants (repeatable; k_x is added when a ball minimum needs it)")
+      ->check(CLI::IsMember(constant_names()));
   cmd->add_flag("--json", args.json, "JSON output");
   cmd->callback([&runner] { runner = [] { return guarded([] { return constants(args); }); }; });
 }

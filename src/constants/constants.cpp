@@ -109,6 +109,13 @@ CertifiedConstant solve(const ConstantProblem& p, const ConstantsOptions& option
 
 }  // namespace detail
 
+const std::vector<std::string>& constant_names() {
+  static const std::vector<std::string> names{
+      "lambda_max_H", "lambda_min_H", "max_norm_g", "k_g", "k_C", "k_K", "k_B", "k_x",
+      "min_lambda_min_K_s", "min_lambda_min_B_s", "max_lambda_max_K_s", "max_lambda_max_B_s"};
+  return names;
+}
+
 ConstantsReport compute_constants(const RobotModel& robot, const ConstantsOptions& options,
                                   const std::vector<std::string>& names) {
   ConstantsReport report;

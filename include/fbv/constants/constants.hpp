@@ -83,6 +83,9 @@ struct ConstantProblem {
 // by the other constants). Throws std::invalid_argument for an unknown name.
 ConstantProblem constant_problem(const RobotModel& robot, const std::string& name, double ball_radius = 0);
 
+// The names of every constant, in the order compute_constants() reports them.
+const std::vector<std::string>& constant_names();
+
 // All constants, in dependency order (k_x before the eigenvalue bounds on ||x_p|| <= k_x), or
 // only those in `names` (plus k_x when a bound over ||x_p|| <= k_x is asked for).
 ConstantsReport compute_constants(const RobotModel& robot, const ConstantsOptions& options,
