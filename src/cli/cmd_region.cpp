@@ -81,6 +81,7 @@ nlohmann::json result_json(const RegionResult& r) {
   j["origin_ball"] = {{"mu", r.origin.mu}, {"kappa", r.origin.kappa}, {"radius", r.origin.radius}};
   j["sound"] = level_json(r.sound);
   j["sound"]["proven"] = r.guaranteed;
+  j["sound"]["inner_level"] = r.sound.inner;
   j["integral_term_zero_integrator_at_rest"] = r.integrator_from_zero;
   j["active_target_margin"] = target_margin(r);
   j["constants"] = constants_json(r.constants);
@@ -203,12 +204,15 @@ void print_screen(const RegionResult& r, const GainsOnModel& in) {
                            r.origin.radius, r.origin.mu, r.origin.kappa, r.constants.passive_reach,
                            std::isfinite(r.constants.active_reach) ? fmt::format("{:.4g}", r.constants.active_reach)
                                                                    : std::string("unbounded (continuous joints)"));
-  std::cout << fmt::format("sound level {:.6g} (limited by {}{}), region xi_sound + alpha/2 a~'K_I a~ < level{}\n",
+  std::cout << fmt::format("sound level {:.6g} (limited by {}{}; {} cells{}), region xi_sound + alpha/2 a~'K_I a~ < level{}\n",
                            r.sound.level, to_string(r.sound.limited_by),
                            r.sound.limited_by == Limit::kPassiveDomain || r.sound.limited_by == Limit::kActiveDomain
                                ? ": shrunk to fit D"
                                : "",
+                           r.sound.cells, r.sound.budget_exhausted ? ", budget exhausted" : "",
                            r.guaranteed ? "" : " (NOT guaranteed)");
+  std::cout << fmt::format("  analytic inner level {:.4g}: {{psi <= c}} inside the origin ball for every c below it\n",
+                           r.sound.inner);
   std::cout << fmt::format("  integrator started at zero, arm at rest: the integral term is <= {:.4g}\n",
                            r.integrator_from_zero);
   if (r.guaranteed && std::isfinite(r.constants.active_reach))

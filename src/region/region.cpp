@@ -93,6 +93,28 @@ S psi(const RegionConstants& c, const NormsOf<S>& n) {
          half * active * sq(n.xa);
 }
 
+namespace {
+
+// The (x~_p, xd_p) block of l, -p x^2 + k x v - r v^2. Evaluated as written on a cell, the cross
+// term is charged at the cell's far corner while the squares are credited at its near one: a
+// cell reaching v = 0 gets no credit for -r v^2 and l looks positive where the block is negative
+// definite. Completing the square in either variable keeps the cancellation; all three forms
+// are the same function, so each enclosure holds and so does their intersection.
+template <class S>
+S passive_block(const S& p, const S& r, const S& k, const S& x, const S& v) {
+  S direct = -p * sq(x) + k * x * v - r * sq(v);
+  if constexpr (std::is_same_v<S, Interval>) {
+    const Interval two(2.0), four(4.0);
+    if (p.lower() > 0)
+      direct = intersection(direct, -p * sq(x - k / (two * p) * v) - (r - sq(k) / (four * p)) * sq(v)).value();
+    if (r.lower() > 0)
+      direct = intersection(direct, -(p - sq(k) / (four * r)) * sq(x) - r * sq(v - k / (two * r) * x)).value();
+  }
+  return direct;
+}
+
+}  // namespace
+
 // (26) with eigenvalue bounds: the first line split over the blocks of K and B; lambda_min of
 // K_s and B_s over the ball the current x_p lies in.
 template <class S>
@@ -101,8 +123,8 @@ S ell(const RegionConstants& c, const NormsOf<S>& n) {
   if (!f) return anything<S>();
   const S a = alpha_of<S>(c), kg(c.k_g), lam(c.lambda_max_H), kk = S(c.k_K) * S(c.k_x);
   const S xt = norm2(n.xp, n.xa), vsq = sq(n.vp) + sq(n.va);
-  return -(a * (S(f->K_s) - kg - kk)) * sq(n.xp) - (S(f->B_s) - a * lam) * sq(n.vp) -
-         a * (S(c.lambda_min_KPI) - kg) * sq(n.xa) - (S(c.lambda_min_KD) - a * lam) * sq(n.va) + kk * n.vp * n.xp +
+  return passive_block(a * (S(f->K_s) - kg - kk), S(f->B_s) - a * lam, kk, n.xp, n.vp) -
+         a * (S(c.lambda_min_KPI) - kg) * sq(n.xa) - (S(c.lambda_min_KD) - a * lam) * sq(n.va) +
          a * S(c.k_C) * xt * vsq + S(0.5) * (S(c.k_K) + a * S(c.k_B)) * sq(n.xp) * n.vp;
 }
 
@@ -153,6 +175,7 @@ const char* to_string(Limit l) {
     case Limit::kSearchBox: return "search box";
     case Limit::kBudget: return "budget";
     case Limit::kOrigin: return "origin";
+    case Limit::kOriginBall: return "origin ball";
   }
   return "?";
 }
@@ -213,6 +236,12 @@ std::array<bool, 4> free_axes(std::optional<Slice> slice) {
                                       : std::array<bool, 4>{false, true, false, true};
 }
 
+std::array<Interval, 4> centre(const std::array<Interval, 4>& b) {
+  std::array<Interval, 4> m;
+  for (int i = 0; i < 4; ++i) m[i] = Interval(b[i].midpoint());
+  return m;
+}
+
 bool in_ball(const std::array<Interval, 4>& b, double radius) {
   Interval s(0.0);
   for (const auto& x : b) s += sqr(Interval(x.upper()));
@@ -263,9 +292,14 @@ LevelResult best_first(const RegionConstants& c, const SearchBox& box, const Ori
         const double w = cell.box[i].width() / box.extent[i];
         if (w > widest) widest = w, axis = i;
       }
+    // Stop at a cell only when the level could not grow much past it anyway: s varies by less
+    // than 1 % on it and it holds a point that truly limits the level (on a face, or with l >= 0
+    // proven at its centre). A cell where l >= 0 is merely not excluded is split further: where
+    // s is flat (the velocities, when lambda_min(H) is small) a settled cell can be large.
     const Interval s = sublevel(as_norms(cell.box));
     const bool settled = s.upper() - s.lower() <= 1e-2 * std::fmax(std::fabs(s.lower()), 1e-12);
-    if (axis < 0 || cell.depth >= o.max_depth || settled) {
+    const bool limiting = face >= 0 || !(ell(c, as_norms(centre(cell.box))).lower() < 0.0);
+    if (axis < 0 || cell.depth >= o.max_depth || (settled && limiting)) {
       r.level = std::fmax(cell.key, 0.0);  // below 0: the region is empty
       r.limited_by = face >= 0 ? box.face[face] : (ball.radius <= 0 ? Limit::kOrigin : Limit::kEll);
       return r;
@@ -294,10 +328,30 @@ LevelResult paper_level(const RegionConstants& c, Slice slice, const RegionOptio
   return best_first(c, search_box(c, slice, false), origin_ball(c), [&k](const NormBox& n) { return xi(k, n); }, o);
 }
 
+double inner_level(const RegionConstants& c, const OriginBall& ball) {
+  RoundingScope rounding;
+  const double radius = std::fmin(ball.radius, std::fmin(c.passive_reach, c.active_reach));
+  if (!(radius > 0) || !(c.lambda_min_H > 0)) return 0.0;
+  const Interval a = c.alpha, h(c.lambda_max_H), kg(c.k_g), lam(c.lambda_min_H);
+  Interval q = Interval(c.lambda_min_KPI) - sqr(a) * h - kg + a * Interval(c.lambda_min_KD);
+  for (const auto& f : c.floors) q = min(q, Interval(f.K_s) - sqr(a) * h - kg + a * Interval(f.B_s));
+  if (!(q.lower() > 0)) return 0.0;
+  q = Interval::raw(q.lower(), q.lower());  // psi grows with q: its lower bound is what holds
+  // {psi <= c} lies in {[x v] Q [x v]^T <= 2c} (x = ||x~||, v = ||xd||), Q = [[q + lam a^2,
+  // -lam a], [-lam a, lam]], so x^2 + v^2 <= 2c / lambda_min(Q) < radius^2 for c below the value
+  // returned; lambda_min(Q) = det / lambda_max >= det / trace, det = q lam (tight when lam << q).
+  const Interval lambda_min_Q = q * lam / (q + lam * sqr(a) + lam);
+  return std::fmax((sqr(Interval(radius)) * lambda_min_Q / Interval(2.0)).lower(), 0.0);
+}
+
 LevelResult sound_level(const RegionConstants& c, const RegionOptions& o) {
   const OriginBall ball = origin_ball(c);
   if (ball.radius <= 0) return {0.0, Limit::kOrigin, 0, false};
-  return best_first(c, search_box(c, std::nullopt, true), ball, [&c](const NormBox& n) { return psi(c, n); }, o);
+  LevelResult r = best_first(c, search_box(c, std::nullopt, true), ball, [&c](const NormBox& n) { return psi(c, n); }, o);
+  // Both claims are rigorous on their own, so the larger one holds.
+  r.inner = inner_level(c, ball);
+  if (r.inner > r.level) r.level = r.inner, r.limited_by = Limit::kOriginBall;
+  return r;
 }
 
 namespace {

@@ -34,6 +34,32 @@ RegionConstants toy_constants() {
   return c;
 }
 
+// Shaped like the certified rover (gains-certified.yaml on model-small-passive.yaml, rounded):
+// lambda_min(H) ~ 2e-5 lambda_max(H), so psi is flat in the velocities and the sound search box
+// is ~10^4 times wider in them than the origin ball; l < 0 on the whole box, so only the passive
+// domain limits the level.
+RegionConstants stiff_base_constants() {
+  RegionConstants c;
+  c.alpha = Interval(0.5);
+  c.lambda_max_H = 26.44, c.lambda_min_H = 5e-4;
+  c.lambda_max_K = 6150, c.lambda_max_B = 1845;
+  c.lambda_min_KPI = 35, c.lambda_min_KD = 16;
+  c.lambda_min_KI = 25, c.lambda_max_KI = 25;
+  c.m_tot_g = 258.7, c.max_norm_g = 10.3;
+  c.k_g = 13.04, c.k_C = 2.347, c.k_K = 266.0, c.k_B = 118.2, c.k_x = 0.0696;
+  c.floors = {{0.0696, 129.5, 40.57}, {0.085, 128.7, 40.49}, {0.1001, 127.7, 40.39}};
+  c.passive_reach = 0.0304;
+  c.active_reach = 1.5707;
+  return c;
+}
+
+// psi's position coefficients (on the floor of radius `floor_radius`): what psi is at a point
+// with xd = alpha x~, where its velocity term vanishes.
+double psi_passive_coefficient(const RegionConstants& c, const SuspensionFloor& f) {
+  const double a = c.alpha.midpoint();
+  return f.K_s - a * a * c.lambda_max_H - c.k_g + a * f.B_s;
+}
+
 RegionOptions fast() {
   RegionOptions o;
   o.max_cells = 60'000;
@@ -114,6 +140,83 @@ TEST(Region, LevelsHoldAtSampledPoints) {
       EXPECT_LT(ell(c, n), 0.0) << to_string(slice) << " " << x << " " << y;
     }
   }
+}
+
+// The sound level is positive where it must be and never above a value psi takes on a face of
+// the domain: with psi flat in the velocities the origin ball is ~60 bisections deep, and cells
+// that are merely not resolved yet must not stop the search (a fixed depth of 28 and the "psi
+// settled" rule used to stop it at level 0).
+TEST(Region, SoundLevelOnAStiffBaseIsPositiveAndBelowTheFace) {
+  const RegionConstants c = stiff_base_constants();
+  const OriginBall ball = origin_ball(c);
+  ASSERT_GT(ball.radius, 0);
+  const double inner = inner_level(c, ball);
+  EXPECT_GT(inner, 0);
+  RegionOptions o;
+  o.max_cells = 150'000;
+  const LevelResult r = sound_level(c, o);
+  EXPECT_EQ(r.inner, inner);
+  EXPECT_GT(r.level, 1e3 * inner);  // the cell search gets well past the analytic floor
+  // (reach, 0, alpha reach, 0) lies on the passive face, where no level may reach.
+  const double face = 0.5 * psi_passive_coefficient(c, c.floors.back()) * c.passive_reach * c.passive_reach;
+  EXPECT_LT(r.level, face);
+  if (!r.budget_exhausted) {
+    EXPECT_EQ(r.limited_by, Limit::kPassiveDomain);
+    EXPECT_GT(r.level, 0.95 * face);
+  }
+}
+
+// A budget too small to leave the origin's neighbourhood still gets the analytic floor.
+TEST(Region, SoundLevelNeverBelowTheInnerLevel) {
+  for (const RegionConstants& c : {toy_constants(), stiff_base_constants()}) {
+    RegionOptions o;
+    o.max_cells = 20;
+    const LevelResult r = sound_level(c, o);
+    EXPECT_GT(r.level, 0);
+    EXPECT_EQ(r.level, r.inner);
+    EXPECT_EQ(r.limited_by, Limit::kOriginBall);
+  }
+}
+
+// {psi < inner_level} lies in the origin ball (the claim inner_level makes), and the bound is
+// not far from the exact largest such c of psi's lower bound (det/trace loses at most 2x).
+TEST(Region, InnerLevelKeepsTheSublevelSetInTheOriginBall) {
+  for (const RegionConstants& c : {toy_constants(), stiff_base_constants()}) {
+    const OriginBall ball = origin_ball(c);
+    const double inner = inner_level(c, ball), a = c.alpha.midpoint();
+    double q = c.lambda_min_KPI - a * a * c.lambda_max_H - c.k_g + a * c.lambda_min_KD;
+    for (const auto& f : c.floors) q = std::fmin(q, psi_passive_coefficient(c, f));
+    const double lam = c.lambda_min_H, t = q + lam * a * a + lam;
+    const double exact_lambda_min = t / 2 - std::sqrt(t * t / 4 - q * lam);
+    const double radius = std::fmin(ball.radius, c.passive_reach);
+    EXPECT_LE(inner, radius * radius * exact_lambda_min / 2);
+    EXPECT_GE(inner, radius * radius * exact_lambda_min / 4);
+    const double x_max = 2 * std::sqrt(2 * inner / q), v_max = a * x_max + 2 * std::sqrt(2 * inner / lam);
+    int inside = 0;
+    for (int trial = 0; trial < 100000; ++trial) {
+      const Norms n{uniform(0, x_max), uniform(0, x_max), uniform(0, v_max), uniform(0, v_max)};
+      if (!(psi(c, n) < inner)) continue;
+      ++inside;
+      EXPECT_LT(std::hypot(std::hypot(n.xp, n.xa), std::hypot(n.vp, n.va)), ball.radius);
+    }
+    EXPECT_GT(inside, 100);
+  }
+}
+
+// No inner level without a proven lambda_min(H) > 0: psi then bounds no velocity.
+TEST(Region, NoInnerLevelWithoutLambdaMinH) {
+  RegionConstants c = stiff_base_constants();
+  c.lambda_min_H = -1e-3;
+  EXPECT_EQ(inner_level(c, origin_ball(c)), 0);
+}
+
+// The (x~_p, xd_p) block of l is negative definite; on a thin cell reaching xd_p = 0 (the one
+// that stopped the search at level 0 on the rover) its enclosure must show it.
+TEST(Region, EllIsProvenNegativeOnCellsReachingZeroVelocity) {
+  const RegionConstants c = stiff_base_constants();
+  RoundingScope rounding;
+  const NormBox cell{Interval(6.0e-4, 6.01e-4), Interval(0.0, 4.8e-5), Interval(0.0, 0.0105), Interval(0.0, 0.021)};
+  EXPECT_LT(ell(c, cell).upper(), 0.0);
 }
 
 // Cells drawn as "l > 0 not excluded" are exactly where l could be >= 0: no cell is missing

@@ -92,8 +92,9 @@ enum class Slice { kActiveRest, kPassiveRest };
 const char* to_string(Slice s);       // "active-rest", "passive-rest"
 std::optional<Slice> slice_from_string(const std::string& s);
 
-// What stopped a level from growing.
-enum class Limit { kEll, kPassiveDomain, kActiveDomain, kSearchBox, kBudget, kOrigin };
+// What stopped a level from growing (kOrigin: no origin ball at all; kOriginBall: the analytic
+// inner level below, when the cell search does not get past it).
+enum class Limit { kEll, kPassiveDomain, kActiveDomain, kSearchBox, kBudget, kOrigin, kOriginBall };
 const char* to_string(Limit l);
 
 struct LevelResult {
@@ -101,12 +102,15 @@ struct LevelResult {
   Limit limited_by = Limit::kEll;
   std::size_t cells = 0;  // cells evaluated
   bool budget_exhausted = false;
+  double inner = 0;       // sound level only: inner_level(), a floor of `level`
 };
 
 struct RegionOptions {
-  std::size_t max_cells = 400'000;  // per level search; exhausted: the level reached so far
+  std::size_t max_cells = 2'000'000;  // per level search; exhausted: the level reached so far
   double time_limit_seconds = 0;    // per level search; 0: none
-  int max_depth = 28;               // bisections of one cell
+  // Bisections of one cell. The origin ball is tiny beside the velocity extent of the sound
+  // search box (it grows like 1/sqrt(lambda_min(H))), so reaching it takes ~15 per axis.
+  int max_depth = 120;
 };
 
 // A box in norm space: which of the four norms vary (the others are 0) and how far.
@@ -123,6 +127,12 @@ SearchBox search_box(const RegionConstants& c, std::optional<Slice> slice, bool 
 // first unresolved cell that cannot be split gives the level. Rigorous at every step.
 LevelResult paper_level(const RegionConstants& c, Slice slice, const RegionOptions& o);
 LevelResult sound_level(const RegionConstants& c, const RegionOptions& o);
+
+// A lower bound of the largest c with {psi <= c} inside the origin ball and the domain, from
+// psi >= lambda_H/2 (||xd|| - alpha ||x~||)^2 + q/2 ||x~||^2 (q: psi's smallest position
+// coefficient over the floors): every c below it is verified without any cell. 0 when q or
+// lambda_min(H) is not proven positive, or there is no ball. sound_level() never reports less.
+double inner_level(const RegionConstants& c, const OriginBall& ball);
 
 // Rectangle bounds on the four norms: `extent` (each norm's largest value with the others 0,
 // an upper bound) and `inscribed` (a box of the same proportions inside the region: every state
