@@ -127,18 +127,11 @@ std::vector<double> level_curve(const XiCoefficients& k, Slice s, double level, 
   return ys;
 }
 
-void write_figure(const RegionResult& r, const SliceRegion& s, const std::filesystem::path& dir) {
+// One figure of a slice over [0, x_max] x [0, y_max], written as <stem>.svg, .csv, -cells.csv.
+void write_figure(const RegionResult& r, const SliceRegion& s, const std::filesystem::path& dir,
+                  const std::string& stem, double x_max, double y_max) {
   const bool active = s.slice == Slice::kActiveRest;
   const std::string part = active ? "p" : "a";
-  const SearchBox box = search_box(r.constants, s.slice, false);
-  const int ix = active ? 0 : 1, iy = active ? 2 : 3;
-  auto x_of = [&](const Norms& n) { return active ? n.xp : n.xa; };
-  auto y_of = [&](const Norms& n) { return active ? n.vp : n.va; };
-  // Show the region and its surroundings: 2.5 times the larger region, within the search box.
-  const double rx = std::fmax(x_of(s.paper_rectangle.extent), x_of(s.sound_rectangle.extent));
-  const double ry = std::fmax(y_of(s.paper_rectangle.extent), y_of(s.sound_rectangle.extent));
-  const double x_max = rx > 0 ? std::fmin(2.5 * rx, box.extent[ix]) : box.extent[ix];
-  const double y_max = ry > 0 ? std::fmin(2.5 * ry, box.extent[iy]) : box.extent[iy];
   const std::string xl = fmt::format("||x~_{}||", part), yl = fmt::format("||xdot_{}||", part);
   svg::Plot plot(fmt::format("xi (59), {} ({})", to_string(s.slice), r.guaranteed ? "guaranteed region" : "NOT guaranteed"),
                  xl, yl, {0, x_max}, {0, y_max});
@@ -177,12 +170,30 @@ void write_figure(const RegionResult& r, const SliceRegion& s, const std::filesy
     plot.line(xs, level_curve(r.xi_paper, s.slice, s.paper.level, xs, y_max), dashed,
               fmt::format("paper's construction: xi = {:.4g}{}", s.paper.level, r.guaranteed ? "" : " (not guaranteed)"));
   }
-  const std::string stem = fmt::format("region-{}", to_string(s.slice));
   std::ofstream(dir / (stem + ".svg")) << plot.render();
   svg::write_csv(dir / (stem + ".csv"), {xl, yl, "xi_paper", "xi_sound", "ell"}, {cx, cy, cxi, csound, cell});
   std::vector<double> c0, c1, c2, c3;
   for (const auto& c : cells) c0.push_back(c[0]), c1.push_back(c[1]), c2.push_back(c[2]), c3.push_back(c[3]);
   svg::write_csv(dir / (stem + "-cells.csv"), {xl + " lo", xl + " hi", yl + " lo", yl + " hi"}, {c0, c1, c2, c3});
+}
+
+// region-<slice>.svg shows the larger of the two regions and its surroundings (2.5 times it,
+// within the search box); when the guaranteed region is under a tenth of that view, it gets its
+// own figure, region-<slice>-sound.svg, at 2.5 times its extent.
+void write_figures(const RegionResult& r, const SliceRegion& s, const std::filesystem::path& dir) {
+  const bool active = s.slice == Slice::kActiveRest;
+  const SearchBox box = search_box(r.constants, s.slice, false);
+  const int ix = active ? 0 : 1, iy = active ? 2 : 3;
+  auto x_of = [&](const Norms& n) { return active ? n.xp : n.xa; };
+  auto y_of = [&](const Norms& n) { return active ? n.vp : n.va; };
+  auto view = [](double extent, double limit) { return extent > 0 ? std::fmin(2.5 * extent, limit) : limit; };
+  const double sx = x_of(s.sound_rectangle.extent), sy = y_of(s.sound_rectangle.extent);
+  const double x_max = view(std::fmax(x_of(s.paper_rectangle.extent), sx), box.extent[ix]);
+  const double y_max = view(std::fmax(y_of(s.paper_rectangle.extent), sy), box.extent[iy]);
+  const std::string stem = fmt::format("region-{}", to_string(s.slice));
+  write_figure(r, s, dir, stem, x_max, y_max);
+  if (r.guaranteed && sx > 0 && sy > 0 && (sx < 0.1 * x_max || sy < 0.1 * y_max))
+    write_figure(r, s, dir, stem + "-sound", view(sx, box.extent[ix]), view(sy, box.extent[iy]));
 }
 
 void print_rectangle(const char* what, const NormRectangle& r, Slice s) {
@@ -243,7 +254,7 @@ int region(const RegionArgs& a) {
   if (!a.out.empty()) {
     std::filesystem::create_directories(a.out);
     std::ofstream(std::filesystem::path(a.out) / "region.json") << j.dump(2) << "\n";
-    for (const auto& s : r.slices) write_figure(r, s, a.out);
+    for (const auto& s : r.slices) write_figures(r, s, a.out);
   }
   if (a.json)
     std::cout << j.dump(2) << "\n";
