@@ -1,0 +1,145 @@
+#!/usr/bin/env bash
+# Regenerates docs/paper-reproduction.md: every constant of the paper next to fbverify's
+# enclosure, the verdicts on the published gains files, the α ranges, the payload and domain
+# sweeps. The paper's values (with sources and explanations) are in scripts/paper-values.json,
+# the prose in scripts/paper-reproduction.md.in; the numbers come from the built fbverify's JSON.
+#
+# Usage: scripts/paper-reproduction.sh [--check]
+#   --check  regenerate into a temporary file and fail (exit 1, with a diff) if it differs from
+#            the committed docs/paper-reproduction.md
+# Every run uses a box budget (--time-limit 0 --max-boxes N), so the document is the same on any
+# machine and under any load. Needs jq, a configured build directory and the original authors'
+# data (shared/models/rover/ beside the repository).
+#
+# Environment: BUILD_DIR [build] (fbverify is built there; the JSON results are kept in
+# BUILD_DIR/paper-reproduction/), SHARED_DIR [../shared], REUSE [0] (1: only render, from the
+# kept JSON results).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+check=0
+case "${1:-}" in
+  --check) check=1 ;;
+  "") ;;
+  *) echo "usage: scripts/paper-reproduction.sh [--check]" >&2; exit 3 ;;
+esac
+
+BUILD_DIR=${BUILD_DIR:-build}
+SHARED_DIR=${SHARED_DIR:-../shared}
+REUSE=${REUSE:-0}
+OUT=docs/paper-reproduction.md
+VALUES=scripts/paper-values.json
+TEMPLATE=scripts/paper-reproduction.md.in
+# Box budgets per constant: those of proofs/README.md, so the verdicts are the certificates'.
+PLANAR_BOXES=5000
+ROVER_BOXES=2000
+PAYLOAD_TOLERANCE=0.1   # kg
+DOMAIN_TOLERANCE=0.25   # passive-box scale
+ros_file="$SHARED_DIR/models/rover/authors_ros1_joints.yaml"
+authors_csv="$SHARED_DIR/models/rover/authors_constants.csv"
+for file in "$ros_file" "$authors_csv"; do
+  [ -f "$file" ] || { echo "paper-reproduction: $file not found (set SHARED_DIR)" >&2; exit 3; }
+done
+
+fbv="$BUILD_DIR/fbverify"
+runs="$BUILD_DIR/paper-reproduction"
+mkdir -p "$runs"
+[ "$REUSE" = 1 ] || cmake --build "$BUILD_DIR" -j2 --target fbverify >/dev/null
+start_seconds=$SECONDS
+
+# fbv_json NAME ARGS...: fbverify's JSON in $runs/NAME.json. Exit codes 1 (not certified) and
+# 2 (inconclusive) are results; 3 and 4 stop the script.
+fbv_json() {
+  local name="$1" status=0
+  shift
+  [ "$REUSE" = 1 ] && return
+  echo "paper-reproduction: $name" >&2
+  "$fbv" "$@" --json >"$runs/$name.json" || status=$?
+  if [ "$status" -ge 3 ]; then
+    echo "paper-reproduction: fbverify $* failed (exit $status)" >&2
+    exit "$status"
+  fi
+}
+planar_budget=(--time-limit 0 --max-boxes "$PLANAR_BOXES")
+rover_budget=(--time-limit 0 --max-boxes "$ROVER_BOXES")
+
+# Constants that no certification computes (the six of (45)-(50) come with the certifications).
+fbv_json constants-planar constants models/planar/model.yaml --only k_C --only k_B "${planar_budget[@]}"
+# The authors computed their constants with the wrist active (METHOD.md, "The two case studies").
+fbv_json constants-rover-wrist constants models/rover/model-wrist.yaml "${rover_budget[@]}"
+# `info` has no JSON: its total mass as a constant.
+[ "$REUSE" = 1 ] || "$fbv" info models/rover/model-wrist.yaml |
+  awk '$1 == "total" {print "{\"constants\": {\"total_mass\": {\"lower\": " $2 ", \"upper\": " $2 ", \"sense\": \"value\", \"status\": \"exact\"}}}"}' \
+  >"$runs/info-rover-wrist.json"
+
+# GAINS name | file | --model (or empty) | label | budget (planar or rover)
+gains_runs="certify-planar-paper|models/planar/gains-paper.yaml||Table I|planar
+certify-planar-pitch|models/planar/gains-paper-pitch-1.4.yaml||Table I|planar
+certify-planar-tuned|models/planar/gains-paper-tuned.yaml||nearest certified to Table I|planar
+certify-rover-paper|models/rover/gains-paper.yaml||eq. (62)|rover
+certify-rover-paper-small|models/rover/gains-paper-small-passive.yaml||eq. (62)|rover
+certify-rover-ros|$ros_file|models/rover/model.yaml|authors' ROS 1 file|rover
+certify-rover-ros-small|$ros_file|models/rover/model-small-passive.yaml|authors' ROS 1 file|rover
+certify-rover-tuned|models/rover/gains-paper-tuned.yaml||nearest certified to eq. (62)|rover
+certify-rover-certified|models/rover/gains-certified.yaml||authors' 1.2 kg tuning|rover"
+while IFS='|' read -r name gains model label budget; do
+  budget_args=("${planar_budget[@]}")
+  [ "$budget" = rover ] && budget_args=("${rover_budget[@]}")
+  fbv_json "$name" --certify "$gains" ${model:+--model "$model"} "${budget_args[@]}"
+done <<<"$gains_runs"
+
+fbv_json tune-planar-pitch tune models/planar/model-pitch-1.4.yaml "${planar_budget[@]}"
+fbv_json tune-rover-small tune models/rover/model-small-passive.yaml "${rover_budget[@]}"
+fbv_json sweep-payload certify models/rover/gains-certified.yaml --model models/rover/model-payload.yaml \
+  --max-payload --tolerance "$PAYLOAD_TOLERANCE" "${rover_budget[@]}"
+fbv_json sweep-domain certify models/rover/gains-certified.yaml --sweep-domain --sweep-max 5 \
+  --tolerance "$DOMAIN_TOLERANCE" "${rover_budget[@]}"
+echo "paper-reproduction: fbverify runs took $((SECONDS - start_seconds)) s" >&2
+
+# The copied authors' values must be the CSV's, digit for digit.
+while IFS=$'\t' read -r key value; do
+  csv_value=$(tr -d '\r' <"$authors_csv" | awk -F, -v key="$key" '$1 == key {print $2}')
+  if [ "$csv_value" != "$value" ]; then
+    echo "paper-reproduction: $VALUES has $key = $value, $authors_csv has '$csv_value'" >&2
+    exit 3
+  fi
+done < <(jq -r '.rows[] | select(.csv) | "\(.csv)\t\(.paper)"' "$VALUES")
+
+# The runs' JSON as one object {NAME: result}, for the renderer.
+merged=$(mktemp)
+trap 'rm -f "$merged"' EXIT
+for f in "$runs"/*.json; do jq -c --arg n "$(basename "$f" .json)" '{($n): .}' "$f"; done | jq -s add >"$merged"
+
+# render BLOCK: one block of the document (scripts/paper-reproduction.jq).
+render() {
+  jq -r -n --arg block "$1" --arg gains_runs "$gains_runs" \
+    --arg planar_boxes "$PLANAR_BOXES" --arg rover_boxes "$ROVER_BOXES" \
+    --slurpfile values "$VALUES" --slurpfile all "$merged" -f scripts/paper-reproduction.jq
+}
+
+# The template with each line @@BLOCK@@ replaced by its rendering.
+generate() {
+  local line
+  while IFS= read -r line; do
+    if [[ "$line" =~ ^@@([a-z-]+)@@$ ]]; then
+      render "${BASH_REMATCH[1]}"
+    else
+      printf '%s\n' "$line"
+    fi
+  done <"$TEMPLATE" |
+    sed -e "s/{{payload_tolerance}}/$PAYLOAD_TOLERANCE/g" -e "s/{{domain_tolerance}}/$DOMAIN_TOLERANCE/g"
+}
+
+if [ "$check" = 1 ]; then
+  fresh=$(mktemp)
+  trap 'rm -f "$merged" "$fresh"' EXIT
+  generate >"$fresh"
+  if ! diff -u "$OUT" "$fresh"; then
+    echo "paper-reproduction: $OUT is out of date: run scripts/paper-reproduction.sh and commit it" >&2
+    exit 1
+  fi
+  echo "paper-reproduction: $OUT is up to date" >&2
+else
+  generate >"$OUT"
+  echo "paper-reproduction: wrote $OUT" >&2
+fi
