@@ -12,7 +12,7 @@ packages=(
   # runtime libraries libmpfi0, libmpfr6 and libgmp10 with them.
   libmpfr-dev libmpfi-dev libgmp-dev
   liborocos-kdl-dev libmujoco-dev libnlopt-dev
-  jq  # scripts/simulation-docs.sh
+  jq  # scripts/simulation-docs.sh, scripts/paper-reproduction.sh
 )
 
 if [ "$(id -u)" -ne 0 ]; then

@@ -114,7 +114,7 @@ def sweep_table($name; $what):
      else "**Largest certified: \(num($s.certified; "nearest"))**; not certified at this budget at \(num($s.first_failing; "nearest")): \($s.limited_by)." end);
 
 if $block == "budgets" then
-  "Budgets: `--time-limit 0 --max-boxes \($planar_boxes)` per constant for the planar model, `--max-boxes \($rover_boxes)` for the rover (those of proofs/README.md, so the verdicts are the shipped certificates'), relative gap 1e-3."
+  "Budgets: `--time-limit 0 --max-boxes \($planar_boxes)` per constant for the planar model, `--max-boxes \($rover_boxes)` for the rover, the sweeps included (those of proofs/README.md, so the verdicts are the shipped certificates'), relative gap 1e-3."
 elif $block == "planar-constants" then constants_table("planar")
 elif $block == "rover-constants" then constants_table("rover")
 elif $block == "gains" then gains_table
