@@ -82,7 +82,7 @@ certify-rover-ros|$ros_file|models/rover/model.yaml|authors' ROS 1 file|rover
 certify-rover-ros-small|$ros_file|models/rover/model-small-passive.yaml|authors' ROS 1 file|rover
 certify-rover-tuned|models/rover/gains-paper-tuned.yaml||nearest certified to eq. (62)|rover
 certify-rover-certified|models/rover/gains-certified.yaml||authors' 1.2 kg tuning|rover"
-while IFS='|' read -r name gains model label budget; do
+while IFS="|" read -r name gains model _label budget; do
   budget_args=("${planar_budget[@]}")
   [ "$budget" = rover ] && budget_args=("${rover_budget[@]}")
   fbv_json "$name" --certify "$gains" ${model:+--model "$model"} "${budget_args[@]}"
