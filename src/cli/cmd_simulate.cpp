@@ -2,6 +2,9 @@
 // arm steps from rest to N targets spread over the active domain under the gains' PID
 // controller; per move and on average over every active joint: RMS tracking error, settling
 // time (2% band), overshoot, and the base's peak excursions.
+// fbverify simulate GAINS --from-region N: the region-of-attraction cross-check instead: N
+// initial states inside the region of `fbverify region`, each simulated; V (15) must not exceed
+// its initial value and every trajectory must converge (fbv/simulate/region_check.hpp).
 #include <fmt/format.h>
 
 #include <filesystem>
@@ -14,6 +17,7 @@
 #include "fbv/io/input_error.hpp"
 #include "fbv/simulate/experiment.hpp"
 #include "fbv/simulate/figures.hpp"
+#include "fbv/simulate/region_check.hpp"
 
 namespace fbv::cli {
 namespace {
@@ -25,6 +29,11 @@ struct SimulateArgs {
   std::uint64_t seed = 1;
   bool verbose = false, json = false, check_step = false;
   IntegralStart integral_start = IntegralStart::kAdaptiveZero;
+  // --from-region
+  int from_region = 0;
+  std::string region_json;
+  double level = 0;
+  SearchArgs search{.time_limit = 30};  // when the region is computed here, as `fbverify region`
 };
 
 struct Run {
@@ -247,6 +256,192 @@ int simulate_command(const SimulateArgs& a) {
   return ok ? exit_code::kSuccess : exit_code::kNotCertified;
 }
 
+// --from-region: the region sampled (read from --region-json, else computed as `fbverify region`
+// does, both slices), and its level replaced by --level when given.
+RegionResult region_of(const SimulateArgs& a) {
+  if (!a.region_json.empty()) return region_from_json(a.region_json);
+  const ConstantsOptions copts = constants_options(a.search, a.json);
+  const GainsOnModel in = load_gains_on_model(a.gains, a.model, copts);
+  RegionOptions ro;
+  ro.time_limit_seconds = a.search.time_limit;
+  return compute_region(in.robot, in.gains, in.alpha_enclosure, in.report, copts,
+                        {Slice::kActiveRest, Slice::kPassiveRest}, ro);
+}
+
+nlohmann::json coordinates_json(const RobotModel& robot, const Eigen::VectorXd& v, int first) {
+  nlohmann::json j;
+  for (Eigen::Index i = 0; i < v.size(); ++i) j[robot.coordinates[first + i].name] = v[i];
+  return j;
+}
+
+nlohmann::json region_json(const RegionResult& r, const SamplingRegion& s) {
+  nlohmann::json j = {{"model", r.model}, {"gains", r.gains}, {"guaranteed", r.guaranteed}, {"sound_level", r.sound.level},
+                      {"sampled_level", s.region.sound.level}, {"proven", s.proven}};
+  if (!r.guaranteed) j["why_not"] = r.why_not;
+  return j;
+}
+
+nlohmann::json trajectory_json(const RobotModel& robot, std::size_t index, const RegionTrajectory& t) {
+  const ClosedLoopState& s = t.sample.initial;
+  return {{"index", index},
+          {"slice", to_string(t.sample.slice)},
+          {"x", coordinates_json(robot, s.x, 0)},
+          {"x_dot", coordinates_json(robot, s.xd, 0)},
+          {"a_hat", coordinates_json(robot, s.a_hat, robot.n_passive)},
+          {"V0", t.lyapunov.initial},
+          {"V_final", t.lyapunov.final},
+          {"max_step_increase", t.lyapunov.max_step_increase},
+          {"V_max_after_start", t.lyapunov.max_after_start},
+          {"time_of_max", t.lyapunov.time_of_max},
+          {"relative_increase", t.lyapunov.relative_increase},
+          {"V_ok", t.lyapunov.ok},
+          {"final_position_error", t.final_position_error},
+          {"final_velocity", t.final_velocity},
+          {"converged", t.converged},
+          {"diverged", t.diverged}};
+}
+
+struct SliceSummary {
+  int samples = 0, converged = 0, counterexamples = 0;
+  double max_relative_increase = -std::numeric_limits<double>::infinity();
+  double max_step_increase = -std::numeric_limits<double>::infinity(), max_final_fraction = 0;
+  double max_final_position_error = 0, max_final_velocity = 0;
+};
+
+SliceSummary summarize_slice(const std::vector<RegionTrajectory>& results, Slice slice) {
+  SliceSummary s;
+  for (const auto& r : results) {
+    if (r.sample.slice != slice) continue;
+    ++s.samples;
+    s.converged += r.converged;
+    s.counterexamples += r.counterexample();
+    s.max_relative_increase = std::fmax(s.max_relative_increase, r.lyapunov.relative_increase);
+    s.max_step_increase = std::fmax(s.max_step_increase, r.lyapunov.max_step_increase);
+    s.max_final_fraction = std::fmax(s.max_final_fraction, r.lyapunov.final / r.lyapunov.initial);
+    s.max_final_position_error = std::fmax(s.max_final_position_error, r.final_position_error);
+    s.max_final_velocity = std::fmax(s.max_final_velocity, r.final_velocity);
+  }
+  return s;
+}
+
+// The trajectory that came closest to violating V(t) <= V(0).
+std::size_t worst_of(const std::vector<RegionTrajectory>& results) {
+  std::size_t worst = 0;
+  for (std::size_t k = 0; k < results.size(); ++k)
+    if (!(results[k].lyapunov.relative_increase <= results[worst].lyapunov.relative_increase)) worst = k;
+  return worst;
+}
+
+std::string trajectory_line(const RobotModel& robot, std::size_t index, const RegionTrajectory& t) {
+  const ClosedLoopState& s = t.sample.initial;
+  std::string why;
+  if (t.diverged) why += " DIVERGED";
+  if (!t.lyapunov.ok) why += " V INCREASED";
+  if (!t.converged && !t.diverged) why += " NOT CONVERGED";
+  return fmt::format("  #{} ({}){}: x ={}, xdot ={}; V(0) = {:.9g}, max V(t > 0) = {:.9g} at t = {:.4g} s "
+                     "(relative {:+.3g}); V(T) = {:.3g}, final ||x~|| = {:.3g}, ||xdot|| = {:.3g}",
+                     index, to_string(t.sample.slice), why, joint_values(robot, s.x, 0), joint_values(robot, s.xd, 0),
+                     t.lyapunov.initial, t.lyapunov.max_after_start, t.lyapunov.time_of_max,
+                     t.lyapunov.relative_increase, t.lyapunov.final, t.final_position_error, t.final_velocity);
+}
+
+void print_region_header(const RegionResult& r, const SamplingRegion& s) {
+  if (r.guaranteed)
+    std::cout << fmt::format("region: GUARANTEED, sound level {:.6g} ({})\n", r.sound.level, r.gains);
+  else
+    std::cout << fmt::format("region: NOT GUARANTEED: {}\n", r.why_not);
+  if (s.region.sound.level != r.sound.level)
+    std::cout << fmt::format("sampling xi_sound + alpha/2 a~'K_I a~ < {:.6g} (--level){}\n", s.region.sound.level,
+                             s.proven ? ", inside the proven region" : ": NOT a proven region");
+}
+
+int from_region_command(const SimulateArgs& a) {
+  const RobotModel robot = load_robot_model(model_of_gains(a.gains, a.model));
+  if (robot.n_active == 0) throw InputError({robot.model_file.string()}, "the model has no active joints to move");
+  const PidController controller = pid_controller(load_gains(a.gains, robot), arm_start(robot));
+  const RegionResult region = region_of(a);
+  if (std::fabs(region.xi_sound.alpha - controller.alpha) > 1e-9 * controller.alpha)
+    throw InputError({a.region_json.empty() ? a.gains : a.region_json},
+                     fmt::format("the region is for alpha {:g}, the gains have {:g}: compute the region for these gains",
+                                 region.xi_sound.alpha, controller.alpha));
+  const SamplingRegion sampled = sampling_region(region, a.level);
+  nlohmann::json j = {{"model", robot.model_file.string()}, {"gains", a.gains}, {"alpha", controller.alpha},
+                      {"region", region_json(region, sampled)}};
+  if (!sampled.proven && a.level <= 0) {
+    j["checked"] = false;
+    if (a.json)
+      std::cout << j.dump(2) << "\n";
+    else
+      std::cout << fmt::format("region: NOT GUARANTEED: {}\nnothing sampled: there is no proven region to check; "
+                               "--level C samples the sublevel set at C anyway (not a proven region)\n",
+                               region.why_not);
+    return exit_code::kInconclusive;
+  }
+  const LyapunovFunction v(robot, controller);
+  const std::vector<RegionSample> samples = sample_region(robot, sampled, v, a.from_region, a.seed);
+  const MujocoModel mujoco(robot);
+  RegionCheckOptions options;
+  options.simulation.time_step = a.time_step;
+  options.simulation.duration = a.duration;
+  const std::vector<RegionTrajectory> results = check_region_samples(robot, mujoco, controller, v, samples, options);
+  const int np = robot.n_passive;
+  std::vector<std::size_t> counterexamples;
+  for (std::size_t k = 0; k < results.size(); ++k)
+    if (results[k].counterexample()) counterexamples.push_back(k);
+  const std::size_t worst = worst_of(results);
+  const std::array<Slice, 2> slices{Slice::kActiveRest, Slice::kPassiveRest};
+  if (a.json) {
+    j["checked"] = true;
+    j["target"] = coordinates_json(robot, controller.target, np);
+    j["base_equilibrium"] = coordinates_json(robot, v.equilibrium().head(np), 0);
+    j["samples"] = results.size();
+    j["seed"] = a.seed;
+    j["duration"] = a.duration;
+    j["time_step"] = a.time_step;
+    j["tolerance"] = {{"V_relative", options.lyapunov.relative}, {"V_absolute", options.lyapunov.absolute},
+                      {"converged_V_fraction", options.convergence.fraction}};
+    for (Slice slice : slices) {
+      const SliceSummary s = summarize_slice(results, slice);
+      j["slices"].push_back({{"slice", to_string(slice)}, {"samples", s.samples}, {"converged", s.converged},
+                             {"counterexamples", s.counterexamples}, {"max_relative_increase", s.max_relative_increase},
+                             {"max_step_increase", s.max_step_increase}, {"max_final_V_fraction", s.max_final_fraction},
+                             {"max_final_position_error", s.max_final_position_error},
+                             {"max_final_velocity", s.max_final_velocity}});
+    }
+    j["worst"] = trajectory_json(robot, worst, results[worst]);
+    j["counterexamples"] = nlohmann::json::array();
+    for (std::size_t k : counterexamples) j["counterexamples"].push_back(trajectory_json(robot, k, results[k]));
+    std::cout << j.dump(2) << "\n";
+  } else {
+    print_region_header(region, sampled);
+    std::cout << fmt::format("model {}, gains {}: alpha {:g}; target{}, base equilibrium{}; a~(0) = 0 (a^ = K_I^-1 g_a(x_d))\n",
+                             robot.name, a.gains, controller.alpha, joint_values(robot, controller.target, np),
+                             joint_values(robot, v.equilibrium().head(np), 0));
+    std::cout << fmt::format("{} initial states (seed {}), RK4 step {:g} s, {:g} s each; V (15) must stay <= V(0) + {:g} |V(0)| "
+                             "+ {:g}; converged: V(T) <= {:g} V(0) (V - V(x_d) throughout)\n\n",
+                             results.size(), a.seed, a.time_step, a.duration, options.lyapunov.relative,
+                             options.lyapunov.absolute, options.convergence.fraction);
+    std::cout << fmt::format("{:<13} {:>7} {:>9} {:>15} {:>20} {:>19} {:>12} {:>16}\n", "slice", "samples", "converged",
+                             "counterexamples", "max (V(t)-V(0))/V(0)", "max step dV / V(0)", "max V(T)/V(0)",
+                             "max final ||x~||");
+    for (Slice slice : slices) {
+      const SliceSummary s = summarize_slice(results, slice);
+      std::cout << fmt::format("{:<13} {:>7} {:>9} {:>15} {:>20.3g} {:>19.3g} {:>12.3g} {:>16.3g}\n", to_string(slice),
+                               s.samples, s.converged, s.counterexamples, s.max_relative_increase, s.max_step_increase,
+                               s.max_final_fraction, s.max_final_position_error);
+    }
+    std::cout << "\nworst case (largest V(t > 0) relative to V(0)):\n" << trajectory_line(robot, worst, results[worst]) << "\n";
+    if (counterexamples.empty())
+      std::cout << "no counterexample\n";
+    else {
+      std::cout << fmt::format("{} COUNTEREXAMPLE{} (initial states):\n", counterexamples.size(),
+                               counterexamples.size() == 1 ? "" : "S");
+      for (std::size_t k : counterexamples) std::cout << trajectory_line(robot, k, results[k]) << "\n";
+    }
+  }
+  return counterexamples.empty() ? exit_code::kSuccess : exit_code::kNotCertified;
+}
+
 }  // namespace
 
 void register_simulate(CLI::App& app, CommandRunner& runner) {
@@ -274,7 +469,23 @@ void register_simulate(CLI::App& app, CommandRunner& runner) {
   cmd->add_flag("--verbose", args.verbose, "one row per move");
   cmd->add_flag("--json", args.json, "JSON output (per move and summary)");
   cmd->add_flag("--check-step", args.check_step, "rerun at half the step; fail if a metric changes by >= 1%");
-  cmd->callback([&runner] { runner = [] { return guarded([] { return simulate_command(args); }); }; });
+  auto* from_region = cmd->add_option("--from-region", args.from_region,
+                                      "instead: simulate N initial states sampled in the region of `fbverify region` "
+                                      "and check V (15) and convergence along each")
+                          ->check(CLI::PositiveNumber);
+  cmd->add_option("--region-json", args.region_json, "with --from-region: the region.json of `fbverify region --out` "
+                                                     "(default: computed here)")
+      ->needs(from_region);
+  cmd->add_option("--level", args.level, "with --from-region: sample the sublevel set at this level instead "
+                                         "(NOT a proven region above the sound level)")
+      ->check(CLI::PositiveNumber)
+      ->needs(from_region);
+  add_search_options(cmd, args.search);  // when --from-region computes the region
+  for (const char* other : {"--targets", "--detune", "--csv", "--svg", "--check-step", "--integral-start", "--verbose"})
+    from_region->excludes(other);
+  cmd->callback([&runner] {
+    runner = [] { return guarded([] { return args.from_region > 0 ? from_region_command(args) : simulate_command(args); }); };
+  });
 }
 
 }  // namespace fbv::cli

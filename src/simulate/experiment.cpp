@@ -16,9 +16,6 @@ namespace {
 // visibly (the suspensions' stiffnesses are >= 100 N/m), far above Newton's rounding floor.
 constexpr double kEquilibriumResidual = 1e-9;
 
-// A uniform double in [0, 1) from the top 53 bits of one draw (the same on every platform).
-double unit_uniform(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1p-53; }
-
 bool inside(const Interval& range, double v) { return range.lower() <= v && v <= range.upper(); }
 
 std::vector<double> column(const std::vector<ClosedLoopState>& trajectory, int coordinate) {
@@ -52,6 +49,8 @@ ScenarioResult score(const RobotModel& robot, const Scenario& scenario, const st
 }
 
 }  // namespace
+
+double unit_uniform(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1p-53; }
 
 Eigen::VectorXd base_equilibrium(const RobotModel& robot, const Eigen::VectorXd& x_a) {
   const int np = robot.n_passive;

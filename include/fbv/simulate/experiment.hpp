@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,10 @@ enum class IntegralStart { kAdaptiveZero, kPidZero };
 
 // The arm's start for the step experiment: the centre of the active domain.
 Eigen::VectorXd arm_start(const RobotModel& robot);
+
+// A uniform double in [0, 1) from the top 53 bits of one draw: the same on every platform, unlike
+// std::uniform_real_distribution.
+double unit_uniform(std::mt19937_64& rng);
 
 // `count` targets spread over the active domain by Latin hypercube sampling: along every active
 // coordinate, each of `count` equal slices of its range holds exactly one target. Deterministic
