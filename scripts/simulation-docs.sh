@@ -152,6 +152,82 @@ the target; heights are left out, as in the paper's figure).
   how they behave, not that they are proven stable.
 
 Regenerate with `scripts/simulation-docs.sh` (DURATION=DURATION_S; here CHECK_STEP=CHECK_STEP_VALUE).
+
+## Region-of-attraction cross-check (`--from-region`)
+
+`fbverify region` proves (docs/region.md) that every trajectory starting in
+{ξ_sound(n) + (α/2)ãᵀK_Iã < level} keeps V (15) below its initial value and converges to the
+equilibrium. `fbverify simulate GAINS --from-region N` puts that to the test on the model MuJoCo
+integrates (code: `include/fbv/simulate/region_check.hpp`, `src/simulate/region_check.cpp`;
+N = 1000 on both models: [benchmarks/results/from-region.md](../benchmarks/results/from-region.md),
+`scripts/from-region.sh`).
+
+```sh
+fbverify region models/rover/gains-certified.yaml --out build/region
+fbverify simulate models/rover/gains-certified.yaml --from-region 1000 --region-json build/region/region.json
+fbverify simulate GAINS --from-region 100 --level 0.5   # region computed here; the sublevel set at 0.5
+```
+
+- **Which region.** `--region-json FILE` (the region.json of `region --out` or `region --json`),
+  else computed in-process as `fbverify region` does (both slices; `--time-limit`, default 30 s
+  per constant and per level search). A region that is **not guaranteed** is not sampled: the
+  command prints `NOT GUARANTEED` with the reason and exits 2. `--level C` samples the sublevel
+  set {ξ_sound + (α/2)ãᵀK_Iã < C} of the same coefficients anyway, with the same `inside_region`
+  test, and says `NOT a proven region` unless the region is guaranteed and C ≤ its sound level. A
+  counterexample there bounds the true region of attraction; it is not a soundness bug.
+- **Target and equilibrium.** x_a,d is the centre of the active domain (0 for continuous joints),
+  the point farthest from the active box's edges, so that x_a,d + x̃_a stays in D for the region's
+  ‖x̃_a‖ extent (docs/region.md, "The domain D"); x_p* is the base equilibrium for it (Newton's
+  method on (32), as for the step experiment).
+- **Integral state.** ã(0) = 0, i.e. â(0) = K_I⁻¹g_a(x_d): the integrator preloaded with the
+  gravity torque, the initial condition the level is stated for. (An integrator started at zero
+  adds up to `integral_term_from_zero_integrator` to the initial V; not sampled here.)
+- **Sampling.** The first ⌈N/2⌉ states on the active-rest slice (x̃_a = 0, ẋ_a = 0; x̃_p, ẋ_p
+  perturbed), the others on passive-rest (x̃_p = 0, ẋ_p = 0; x̃_a, ẋ_a perturbed). The two norms
+  are drawn uniformly in the slice's extent rectangle (`rectangle(...).extent`, which contains
+  the slice), the directions uniformly on the spheres, and a state is kept when `inside_region`
+  says it is inside (interval-enclosed ξ_sound < level, ‖x̃_p‖ ≤ passive reach, ‖x̃_a‖ ≤ active
+  reach): uniform in the norms' part of the region, boundary included. mt19937_64 seeded by
+  `--seed` (default 1) and no std:: distributions: the same states on every platform.
+- **V along the trajectory**, in double at every RK4 step (`--duration`, default 10 s; 0.2 ms):
+  V − V(x_d) = ½sᵀHs + ½x̃ᵀKx̃ + [P_g(x) − P_g(x_d)] + (α/2)ãᵀK_Iã + (α/2)x̃ᵀBx̃ − (α²/2)x̃ᵀHx̃
+  − x̃ᵀg(x_d), s = ẋ + αx̃, K and B of (10), (11) at the current x_p, H from fbverify's CRBA, P_g
+  fbverify's potential energy minus the preload's wᵀx (so that ∂P_g/∂x is the effective g the
+  simulated plant feels), the gains the simulated controller's. `tests/simulate/region_check_test.cpp`
+  compares it with an evaluation through MuJoCo's kinetic and potential energies and bias forces
+  (agreement ~1e-11 relative on both models).
+- **The checks.** A trajectory is a **counterexample** when
+  1. max over t > 0 of V(t) exceeds V(0) + 10⁻⁶|V(0)| + 10⁻⁹ J. Along the exact trajectory V̇ < 0
+     away from the equilibrium, so V(t) < V(0) strictly; the tolerance only absorbs RK4's error
+     (V falls at once: over the first 0.2 ms step it drops by 10⁻⁴…10⁻² of V(0) in the runs
+     below, orders above RK4's local error) and the rounding of P_g(x) − P_g(x_d) (|P_g| ~ 10³ J
+     times 10⁻¹⁶). A real increase is far larger: the destabilised test plant (K_D × −0.02)
+     exceeds V(0) by more than 100% within 0.3 s;
+  2. or it has not converged: V(T) > 0.01 V(0). Not a fixed distance, because the integral mode
+     is slow (time constant ≈ K_P/K_I) and leaves, after T seconds, an error proportional to the
+     initial one; V − V(x_d) ≥ ψ (docs/region.md) bounds every norm once λmin(H) > 0;
+  3. or it diverged (a non-finite state).
+
+  Also reported, not judged: the largest step-to-step increase of V relative to V(0) (tiny
+  positive values, ~10⁻¹¹, appear only near the equilibrium, where V's differences reach
+  rounding), ‖x̃(T)‖ and ‖ẋ(T)‖.
+- **Output.** Per slice: samples, converged, counterexamples, the largest (max_{t>0}V − V(0))/V(0)
+  (negative: V never came back to V(0)), the largest step increase, the largest V(T)/V(0), the
+  largest ‖x̃(T)‖; the worst case (largest V(t > 0) relative to V(0)) and every counterexample
+  with its initial state (x, ẋ; â = K_I⁻¹g_a(x_d)). `--json`: keys `region` (`guaranteed`,
+  `why_not`, `sound_level`, `sampled_level`, `proven`), `target`, `base_equilibrium`, `slices`,
+  `worst`, `counterexamples`, `tolerance`. Exit codes: 0 no counterexample, 1 a counterexample,
+  2 region not guaranteed and no `--level`, 3 bad input (e.g. a region.json for other gains: its α
+  must be the gains').
+- **What a counterexample inside a proven region would mean**: a soundness bug (a constant, the
+  level search, the theorem's use of them) or a mismatch between the model the constants describe
+  and the one MuJoCo integrates (the same MJCF export, suspension and controller as above). One
+  such mismatch is known and is not a simulation artefact: V̇ (31) assumes symmetric K_s, B_s. With
+  the suspension force −K_s x_p, d/dt ½x̃_pᵀK_s x̃_p and sᵀ(−K_s x̃_p) leave ½ẋ_pᵀ(K_sᵀ − K_s)x̃_p
+  (and (α/2)ẋ_pᵀ(B_s − B_sᵀ)x̃_p for the damping), a cross term that (26) and ℓ do not bound. The
+  rover's K_s is slightly non-symmetric (its z–pitch entries are 277.5 and 278.8 near the
+  equilibrium); in the runs below the damping dominates it and V falls at every step, but ℓ should carry
+  ½‖K_s − K_sᵀ‖ + (α/2)‖B_s − B_sᵀ‖ times ‖ẋ_p‖‖x̃_p‖ for the region to be proven on that model.
 TEXT
 } | sed -e "s/DURATION_S/$DURATION/g" -e "s/CHECK_STEP_VALUE/$CHECK_STEP/g" >"$OUT"
 echo "simulation-docs: wrote $OUT and docs/figures/sim-*.svg" >&2

@@ -71,6 +71,40 @@ TEST(SimulateCli, HalvingTheStepChangesTheMetricsByLessThanOnePercent) {
   for (const auto& m : j["step_check"]) EXPECT_LT(m["relative_change"].get<double>(), 0.01) << m.dump();
 }
 
+// --from-region on a region that is not guaranteed: nothing sampled, exit 2, unless --level
+// asks for a sublevel set, which is then labelled as not proven; a short run finds no
+// counterexample and reports both slices and the worst case with its initial state.
+TEST(SimulateCli, FromRegionSaysNotGuaranteedAndSamplesAnExplicitLevel) {
+  const ScratchDir dir;
+  const std::string command = "simulate " + quoted(shipped_model("planar/gains-paper-tuned.yaml")) +
+                              " --from-region 4 --region-json " +
+                              quoted(source_dir() / "tests/simulate/data/planar-pitch-1.4-region.json");
+  const test::Run refused = run_fbverify(dir, command);
+  EXPECT_EQ(refused.exit_code, exit_code::kInconclusive) << refused.err;
+  EXPECT_NE(refused.out.find("NOT GUARANTEED"), std::string::npos) << refused.out;
+  EXPECT_NE(refused.out.find("nothing sampled"), std::string::npos) << refused.out;
+  const test::Run r = run_fbverify(dir, command + " --level 0.01 --json");
+  ASSERT_EQ(r.exit_code, exit_code::kSuccess) << r.err << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["checked"], true);
+  EXPECT_EQ(j["region"]["proven"], false);
+  EXPECT_EQ(j["region"]["sampled_level"], 0.01);
+  EXPECT_EQ(j["samples"], 4);
+  ASSERT_EQ(j["slices"].size(), 2u);
+  for (const auto& s : j["slices"]) {
+    EXPECT_EQ(s["samples"], 2) << s.dump();
+    EXPECT_EQ(s["converged"], 2) << s.dump();
+    EXPECT_LT(s["max_relative_increase"].get<double>(), 0.0) << s.dump();
+  }
+  EXPECT_EQ(j["counterexamples"].size(), 0u);
+  EXPECT_EQ(j["worst"]["x"].size(), 4u);  // the initial state, every coordinate
+  EXPECT_EQ(j["target"]["q_A"], 0.0);
+  const test::Run text = run_fbverify(dir, replaced(command, "--from-region 4", "--from-region 2") + " --level 0.01 --seed 2");
+  EXPECT_EQ(text.exit_code, exit_code::kSuccess) << text.err;
+  for (const char* expected : {"NOT a proven region", "active-rest", "passive-rest", "worst case", "no counterexample"})
+    EXPECT_NE(text.out.find(expected), std::string::npos) << expected << " in\n" << text.out;
+}
+
 TEST(ExportMjcfCli, WritesTheModelMujocoLoads) {
   const ScratchDir dir;
   const auto file = dir.path() / "rover.xml";
