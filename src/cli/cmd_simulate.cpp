@@ -274,7 +274,7 @@ nlohmann::json coordinates_json(const RobotModel& robot, const Eigen::VectorXd& 
   return j;
 }
 
-nlohmann::json region_json(const RegionResult& r, const SamplingRegion& s) {
+nlohmann::json region_summary_json(const RegionResult& r, const SamplingRegion& s) {
   nlohmann::json j = {{"model", r.model}, {"gains", r.gains}, {"guaranteed", r.guaranteed}, {"sound_level", r.sound.level},
                       {"sampled_level", s.region.sound.level}, {"proven", s.proven}};
   if (!r.guaranteed) j["why_not"] = r.why_not;
@@ -366,7 +366,7 @@ int from_region_command(const SimulateArgs& a) {
                                  region.xi_sound.alpha, controller.alpha));
   const SamplingRegion sampled = sampling_region(region, a.level);
   nlohmann::json j = {{"model", robot.model_file.string()}, {"gains", a.gains}, {"alpha", controller.alpha},
-                      {"region", region_json(region, sampled)}};
+                      {"region", region_summary_json(region, sampled)}};
   if (!sampled.proven && a.level <= 0) {
     j["checked"] = false;
     if (a.json)

@@ -103,6 +103,10 @@ TEST(SimulateCli, FromRegionSaysNotGuaranteedAndSamplesAnExplicitLevel) {
   EXPECT_EQ(text.exit_code, exit_code::kSuccess) << text.err;
   for (const char* expected : {"NOT a proven region", "active-rest", "passive-rest", "worst case", "no counterexample"})
     EXPECT_NE(text.out.find(expected), std::string::npos) << expected << " in\n" << text.out;
+  const auto not_a_region = dir.write("region.json", "{\"model\": \"m.yaml\"}\n");
+  expect_bad_input(run_fbverify(dir, "simulate " + quoted(shipped_model("planar/gains-paper-tuned.yaml")) +
+                                         " --from-region 2 --region-json " + quoted(not_a_region)),
+                   not_a_region.string(), "not a region.json of `fbverify region`");
 }
 
 TEST(ExportMjcfCli, WritesTheModelMujocoLoads) {
