@@ -13,6 +13,9 @@
 #   FALLBACK_FRACTION  [0.9]
 #   BIN                [build/fbverify]
 #   OUT                [benchmarks/results/from-region.md]
+#   CASES              ["rover planar"]
+#   WORK               [a temporary folder] keeps each case's region.json, JSON result and run facts
+#   RENDER_ONLY        [0]      1: only rewrite OUT from WORK's results (the cases run before)
 # Exit status: 0 when no run found a counterexample, 1 otherwise.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -21,16 +24,23 @@ TIME_LIMIT=${TIME_LIMIT:-30}
 FALLBACK_FRACTION=${FALLBACK_FRACTION:-0.9}
 BIN=${BIN:-build/fbverify}
 OUT=${OUT:-benchmarks/results/from-region.md}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+RENDER_ONLY=${RENDER_ONLY:-0}
+if [ -n "${WORK:-}" ]; then
+  work=$WORK
+  mkdir -p "$work"
+else
+  work=$(mktemp -d)
+  trap 'rm -rf "$work"' EXIT
+fi
 
-cases=(rover planar)
+read -r -a cases <<<"${CASES:-rover planar}"
 declare -A gains=([rover]=models/rover/gains-certified.yaml [planar]=models/planar/gains-paper-tuned.yaml)
 declare -A model=([rover]=models/rover/model-small-passive.yaml [planar]=models/planar/model-pitch-1.4.yaml)
-declare -A level_option region_seconds simulate_seconds command status
+declare -A level_option=() region_seconds=() simulate_seconds=() command=() status=()
 worst=0
 
-for c in "${cases[@]}"; do
+run_case() {
+  local c=$1 start level
   echo "from-region: $c: fbverify region" >&2
   start=$SECONDS
   "$BIN" region "${gains[$c]}" --model "${model[$c]}" --time-limit "$TIME_LIMIT" --out "$work/$c" >"$work/$c-region.txt" || true
@@ -44,8 +54,9 @@ for c in "${cases[@]}"; do
   fi
   if [ "${level_option[$c]}" = "--level 0" ]; then  # no passive reach proven: nothing to sample
     command[$c]="(not run: the region's passive reach is 0; raise TIME_LIMIT)"
-    status[$c]=2 region_seconds[$c]=${region_seconds[$c]} simulate_seconds[$c]=0
-    continue
+    status[$c]=2 simulate_seconds[$c]=0
+    save_facts "$c"
+    return
   fi
   command[$c]="fbverify simulate ${gains[$c]} --model ${model[$c]} --from-region $N --region-json region.json ${level_option[$c]}"
   echo "from-region: $c: ${command[$c]}" >&2
@@ -57,6 +68,19 @@ for c in "${cases[@]}"; do
   status[$c]=$?
   set -e
   simulate_seconds[$c]=$((SECONDS - start))
+  save_facts "$c"
+}
+
+# What the section of a case needs besides its JSON, kept in WORK so that RENDER_ONLY can use it.
+save_facts() {
+  printf 'region_seconds[%s]=%q\nsimulate_seconds[%s]=%q\nstatus[%s]=%q\ncommand[%s]=%q\n' \
+    "$1" "${region_seconds[$1]}" "$1" "${simulate_seconds[$1]}" "$1" "${status[$1]}" "$1" "${command[$1]}" >"$work/$1.facts"
+}
+
+for c in "${cases[@]}"; do
+  [ "$RENDER_ONLY" = 1 ] || run_case "$c"
+  # shellcheck disable=SC1090
+  source "$work/$c.facts"
   [ "${status[$c]}" -le "$worst" ] || worst=${status[$c]}
 done
 

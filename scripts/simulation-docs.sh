@@ -226,7 +226,8 @@ fbverify simulate GAINS --from-region 100 --level 0.5   # region computed here; 
   the suspension force −K_s x_p, d/dt ½x̃_pᵀK_s x̃_p and sᵀ(−K_s x̃_p) leave ½ẋ_pᵀ(K_sᵀ − K_s)x̃_p
   (and (α/2)ẋ_pᵀ(B_s − B_sᵀ)x̃_p for the damping), a cross term that (26) and ℓ do not bound. The
   rover's K_s is slightly non-symmetric (its z–pitch entries are 277.5 and 278.8 near the
-  equilibrium); in the runs below the damping dominates it and V falls at every step, but ℓ should carry
+  equilibrium); in the runs of benchmarks/results/from-region.md the damping dominates it (V never rises by
+  more than rounding), but ℓ should carry
   ½‖K_s − K_sᵀ‖ + (α/2)‖B_s − B_sᵀ‖ times ‖ẋ_p‖‖x̃_p‖ for the region to be proven on that model.
 TEXT
 } | sed -e "s/DURATION_S/$DURATION/g" -e "s/CHECK_STEP_VALUE/$CHECK_STEP/g" >"$OUT"
