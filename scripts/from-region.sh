@@ -16,6 +16,7 @@
 #   CASES              ["rover planar"]
 #   WORK               [a temporary folder] keeps each case's region.json, JSON result and run facts
 #   RENDER_ONLY        [0]      1: only rewrite OUT from WORK's results (the cases run before)
+#   NOTE               []       a paragraph for the page (e.g. why the cases ran with different N)
 # Exit status: 0 when no run found a counterexample, 1 otherwise.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -129,6 +130,7 @@ section() {
   echo "MuJoCo for 10 s; V (15) must never exceed V(0) (tolerance 1e-6 |V(0)| + 1e-9 J) and must fall"
   echo "to 1% of V(0). What is sampled and why: docs/simulation.md, \"Region-of-attraction cross-check\"."
   echo
+  [ -z "${NOTE:-}" ] || printf '%s\n\n' "$NOTE"
   for c in "${cases[@]}"; do section "$c"; done
 } >"$OUT"
 echo "from-region: wrote $OUT" >&2
