@@ -159,7 +159,7 @@ Regenerate with `scripts/simulation-docs.sh` (DURATION=DURATION_S; here CHECK_ST
 {ξ_sound(n) + (α/2)ãᵀK_Iã < level} keeps V (15) below its initial value and converges to the
 equilibrium. `fbverify simulate GAINS --from-region N` puts that to the test on the model MuJoCo
 integrates (code: `include/fbv/simulate/region_check.hpp`, `src/simulate/region_check.cpp`;
-N = 1000 on both models: [benchmarks/results/from-region.md](../benchmarks/results/from-region.md),
+results on both models: [benchmarks/results/from-region.md](../benchmarks/results/from-region.md),
 `scripts/from-region.sh`).
 
 ```sh
