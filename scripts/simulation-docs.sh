@@ -221,14 +221,12 @@ fbverify simulate GAINS --from-region 100 --level 0.5   # region computed here; 
   must be the gains').
 - **What a counterexample inside a proven region would mean**: a soundness bug (a constant, the
   level search, the theorem's use of them) or a mismatch between the model the constants describe
-  and the one MuJoCo integrates (the same MJCF export, suspension and controller as above). One
-  gap of the proof itself is known, though no run shows it: V̇ (31) assumes symmetric K_s and
-  B_s. With the suspension force −K_s x_p, d/dt ½x̃_pᵀK_s x̃_p and sᵀ(−K_s x̃_p) leave
-  ½ẋ_pᵀ(K_sᵀ − K_s)x̃_p (and (α/2)ẋ_pᵀ(B_s − B_sᵀ)x̃_p from the damping), a cross term that (26)
-  and ℓ do not bound. The rover's K_s is slightly non-symmetric (its z–pitch entries are 277.5
-  and 278.8 near the equilibrium); in the runs of benchmarks/results/from-region.md the damping
-  dominates that term (V never rises by more than rounding), but for the region to be proven on
-  such a model ℓ needs ½‖K_s − K_sᵀ‖ + (α/2)‖B_s − B_sᵀ‖ (maxima over D) times ‖ẋ_p‖‖x̃_p‖.
+  and the one MuJoCo integrates (the same MJCF export, suspension and controller as above). A gap this
+  cross-check pointed at is now closed: V̇ (31) assumes symmetric K_s and B_s; with the
+  suspension force −K_s x_p the skew parts leave the cross term ẋ_pᵀ(αB_skew − K_skew)x̃_p, which
+  (26) omits (the rover's K_s is slightly non-symmetric: ‖K_skew‖ ≤ 2.63 on its domain).
+  fbverify certifies `max_skew_K_s`, `max_skew_B_s` (max ‖(M − Mᵀ)/2‖₂ over the passive domain)
+  and adds max_skew_K_s + α max_skew_B_s to the coupling k_K k_x in (49), (50) and in ℓ.
 TEXT
 } | sed -e "s/DURATION_S/$DURATION/g" -e "s/CHECK_STEP_VALUE/$CHECK_STEP/g" >"$OUT"
 echo "simulation-docs: wrote $OUT and docs/figures/sim-*.svg" >&2

@@ -62,8 +62,8 @@ const char* to_string(Verdict v) {
 }
 
 const std::vector<std::string>& constants_the_conditions_use() {
-  static const std::vector<std::string> names{"lambda_max_H", "k_g", "k_K", "k_x", "min_lambda_min_K_s",
-                                              "min_lambda_min_B_s"};
+  static const std::vector<std::string> names{"lambda_max_H",       "k_g",          "k_K",         "k_x",
+                                              "min_lambda_min_K_s", "min_lambda_min_B_s", "max_skew_K_s", "max_skew_B_s"};
   return names;
 }
 
@@ -81,6 +81,8 @@ ConditionConstants condition_constants(const ConstantsReport& report) {
   c.k_g = enclosure(report.get("k_g"));
   c.k_K = enclosure(report.get("k_K"));
   c.k_x = enclosure(report.get("k_x"));
+  c.skew_K = enclosure(report.get("max_skew_K_s"));
+  c.skew_B = enclosure(report.get("max_skew_B_s"));
   // An infimum over ||x_p|| <= k_x: its witness bounds the exact value from above only if it
   // lies in the smallest ball k_x can give, ||x_p|| <= k_x.lower.
   for (const char* name : {"min_lambda_min_K_s", "min_lambda_min_B_s"}) {
@@ -99,8 +101,10 @@ AlphaRange alpha_range(const ConditionConstants& c) {
   AlphaRange r;
   const Interval k = c.k_g + c.k_K * c.k_x;
   const Interval d = positive_part(c.K_min - k);
-  const Interval coupling = sqr(c.k_K * c.k_x);
   const Interval a = sqrt(d / c.lambda_max_H);
+  // (50) solves (49) for alpha with a fixed coupling; the skew damping term grows with alpha,
+  // so it is taken at the ceiling a: the range shrinks, and every alpha in it satisfies (49).
+  const Interval coupling = sqr(c.coupling(Interval(a.upper())));
   const Interval b = coupling / (Interval(4.0) * c.lambda_max_H * d);
   const Interval cc = c.B_min / c.lambda_max_H;
   const Interval disc = sqr(cc) - Interval(4.0) * b;
@@ -148,9 +152,9 @@ std::vector<ConditionResult> evaluate_conditions(const ConditionConstants& c, co
   out.push_back(c48);
 
   const Interval d = positive_part(c.K_min - k);
-  ConditionResult c49 = make("49", "min lambda_min(B_s) > alpha lambda_max(H) + (k_K k_x)^2 / (4 alpha (K - k))", c.B_min,
-                             alpha * lam + sqr(c.k_K * c.k_x) / (Interval(4.0) * alpha * d), suspension_uses);
-  c49.uses.push_back("min_lambda_min_B_s");
+  ConditionResult c49 = make("49", "min lambda_min(B_s) > alpha lambda_max(H) + (k_K k_x + skew)^2 / (4 alpha (K - k))", c.B_min,
+                             alpha * lam + sqr(c.coupling(alpha)) / (Interval(4.0) * alpha * d), suspension_uses);
+  for (const char* name : {"min_lambda_min_B_s", "max_skew_K_s", "max_skew_B_s"}) c49.uses.push_back(name);
   c49.advice = "a property of the suspension and alpha: choose alpha inside (50), or shrink the passive domain";
   out.push_back(c49);
 

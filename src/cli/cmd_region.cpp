@@ -54,6 +54,8 @@ nlohmann::json constants_json(const RegionConstants& c) {
           {"k_K", c.k_K},
           {"k_B", c.k_B},
           {"k_x", c.k_x},
+          {"max_skew_K_s", c.skew_K},
+          {"max_skew_B_s", c.skew_B},
           {"suspension_floors", floors},
           {"passive_reach", c.passive_reach},
           {"active_reach", std::isfinite(c.active_reach) ? nlohmann::json(c.active_reach) : nlohmann::json("unbounded")}};

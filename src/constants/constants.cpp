@@ -112,7 +112,8 @@ CertifiedConstant solve(const ConstantProblem& p, const ConstantsOptions& option
 const std::vector<std::string>& constant_names() {
   static const std::vector<std::string> names{
       "lambda_max_H", "lambda_min_H", "max_norm_g", "k_g", "k_C", "k_K", "k_B", "k_x",
-      "min_lambda_min_K_s", "min_lambda_min_B_s", "max_lambda_max_K_s", "max_lambda_max_B_s"};
+      "min_lambda_min_K_s", "min_lambda_min_B_s", "max_lambda_max_K_s", "max_lambda_max_B_s", "max_skew_K_s",
+      "max_skew_B_s"};
   return names;
 }
 
@@ -142,6 +143,8 @@ ConstantsReport compute_constants(const RobotModel& robot, const ConstantsOption
     }
     if (wanted("max_lambda_max_K_s")) out.push_back(max_lambda_max_K_s(robot, options));
     if (wanted("max_lambda_max_B_s")) out.push_back(max_lambda_max_B_s(robot, options));
+    for (const char* skew : {"max_skew_K_s", "max_skew_B_s"})
+      if (wanted(skew)) out.push_back(max_skew(robot, skew, options));
   }
   return report;
 }

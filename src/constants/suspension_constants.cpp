@@ -1,7 +1,10 @@
 // Suspension constants over the passive domain P (METHOD.md):
 //   k_K = n_p * max over P and i, j, k of |dK_s,ij/dx_k|   (27), likewise k_B (28);
 //   max_lambda_max_{K,B}_s over P, min_lambda_min_{K,B}_s over ||x_p|| <= k_x (48), (49),
-// eigenvalues of the symmetric part (K + K^T)/2: quadratic forms see only that part.
+// eigenvalues of the symmetric part (K + K^T)/2: quadratic forms see only that part;
+//   max_skew_{K,B}_s = max over P of ||(M - M^T)/2||_2: the suspension force -K_s x~_p is not a
+// quadratic form, and in V-dot (31) the skew parts leave the cross term
+// xd_p^T (alpha B_skew - K_skew) x~_p, which (26) omits; the conditions add it to k_K k_x.
 #include <stdexcept>
 
 #include "fbv/bnb/function_objective.hpp"
@@ -37,6 +40,21 @@ std::unique_ptr<bnb::Objective> largest_partial_objective(const RobotModel& robo
   return std::make_unique<bnb::FunctionObjective<decltype(largest)>>(std::move(largest), n);
 }
 
+// ||S||_2^2 = lambda_max(S^T S) for the skew part S of M.
+std::unique_ptr<bnb::Objective> skew_norm_objective(const RobotModel& robot, Matrix which) {
+  auto gram = [&robot, which](const auto& x) {
+    using S = typename std::decay_t<decltype(x)>::Scalar;
+    const MatrixX<S> m = suspension_matrix<S>(robot, which, x);
+    // Entry by entry with an exact zero diagonal: m - m^T over intervals would leave [-w, w] there.
+    MatrixX<S> skew = MatrixX<S>::Constant(m.rows(), m.cols(), S(0.0));
+    for (Eigen::Index i = 0; i < m.rows(); ++i)
+      for (Eigen::Index j = 0; j < m.cols(); ++j)
+        if (i != j) skew(i, j) = (m(i, j) - m(j, i)) * S(0.5);
+    return MatrixX<S>(skew.transpose() * skew);
+  };
+  return std::make_unique<MatrixEigenObjective<decltype(gram)>>(std::move(gram), robot.n_passive, EigenQuantity::kLargest);
+}
+
 std::unique_ptr<bnb::Objective> eigenvalue_objective(const RobotModel& robot, Matrix which, EigenQuantity quantity,
                                                      BoxConstraint infeasible = {}) {
   auto matrix = [&robot, which](const auto& x) {
@@ -68,6 +86,9 @@ ConstantProblem detail::suspension_problem(const RobotModel& robot, const std::s
   } else if (name == "max_lambda_max_K_s" || name == "max_lambda_max_B_s") {
     p.objective = eigenvalue_objective(robot, name == "max_lambda_max_K_s" ? Matrix::kStiffness : Matrix::kDamping,
                                        EigenQuantity::kLargest);
+  } else if (name == "max_skew_K_s" || name == "max_skew_B_s") {
+    p.objective = skew_norm_objective(robot, name == "max_skew_K_s" ? Matrix::kStiffness : Matrix::kDamping);
+    p.to_constant = [](double v) { return sqrt(Interval(std::fmax(v, 0.0))); };
   } else if (infimum) {
     p.objective = eigenvalue_objective(robot, name == "min_lambda_min_K_s" ? Matrix::kStiffness : Matrix::kDamping,
                                        EigenQuantity::kSmallest, outside_ball(ball_radius));
@@ -98,6 +119,11 @@ CertifiedConstant max_lambda_max_K_s(const RobotModel& robot, const ConstantsOpt
 }
 CertifiedConstant max_lambda_max_B_s(const RobotModel& robot, const ConstantsOptions& options) {
   return detail::solve(constant_problem(robot, "max_lambda_max_B_s"), options);
+}
+CertifiedConstant max_skew(const RobotModel& robot, const std::string& name, const ConstantsOptions& options) {
+  CertifiedConstant c = detail::solve(constant_problem(robot, name), options);
+  c.note = "max ||(M - M^T)/2||_2; searched on its square (cover bounds are of the square)";
+  return c;
 }
 
 namespace {

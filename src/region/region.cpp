@@ -123,7 +123,8 @@ S ell(const RegionConstants& c, const NormsOf<S>& n) {
   if (!f) return anything<S>();
   const S a = alpha_of<S>(c), kg(c.k_g), lam(c.lambda_max_H), kk = S(c.k_K) * S(c.k_x);
   const S xt = norm2(n.xp, n.xa), vsq = sq(n.vp) + sq(n.va);
-  return passive_block(a * (S(f->K_s) - kg - kk), S(f->B_s) - a * lam, kk, n.xp, n.vp) -
+  const S cross = kk + S(c.skew_K) + a * S(c.skew_B);
+  return passive_block(a * (S(f->K_s) - kg - kk), S(f->B_s) - a * lam, cross, n.xp, n.vp) -
          a * (S(c.lambda_min_KPI) - kg) * sq(n.xa) - (S(c.lambda_min_KD) - a * lam) * sq(n.va) +
          a * S(c.k_C) * xt * vsq + S(0.5) * (S(c.k_K) + a * S(c.k_B)) * sq(n.xp) * n.vp;
 }
@@ -137,7 +138,7 @@ template Interval ell<Interval>(const RegionConstants&, const NormBox&);
 
 // The quadratic part of l is -[x~_p xd_p] P [x~_p xd_p]^T - alpha (lambda_min(K_P - K_I/alpha)
 // - k_g) ||x~_a||^2 - (lambda_min(K_D) - alpha lambda_max(H)) ||xd_a||^2 with P = [alpha (K - k),
-// -k_K k_x / 2; -k_K k_x / 2, B - alpha lambda_max(H)]; its cubic part is at most
+// -c / 2; -c / 2, B - alpha lambda_max(H)], c = k_K k_x + skew_K + alpha skew_B; its cubic part is at most
 // (alpha k_C + (k_K + alpha k_B)/2) rho^3 since ||x~|| ||xd||^2 <= rho^3 and ||x~_p||^2 ||xd_p|| <= rho^3.
 OriginBall origin_ball(const RegionConstants& c) {
   RoundingScope rounding;
@@ -147,7 +148,8 @@ OriginBall origin_ball(const RegionConstants& c) {
   for (const auto& f : c.floors) {
     const Interval p11 = a * (Interval(f.K_s) - kg - kk), p22 = Interval(f.B_s) - a * lam;
     const Interval half_sum = (p11 + p22) / Interval(2.0), half_diff = (p11 - p22) / Interval(2.0);
-    const Interval lambda_p = half_sum - sqrt(sqr(half_diff) + sqr(kk / Interval(2.0)));
+    const Interval cross = kk + Interval(c.skew_K) + a * Interval(c.skew_B);
+    const Interval lambda_p = half_sum - sqrt(sqr(half_diff) + sqr(cross / Interval(2.0)));
     const Interval mu = min(min(lambda_p, a * (Interval(c.lambda_min_KPI) - kg)), Interval(c.lambda_min_KD) - a * lam);
     if (!(mu.lower() > 0)) continue;
     double r = (mu / kappa).lower();
@@ -501,6 +503,8 @@ RegionConstants region_constants(const RobotModel& robot, const Gains& gains, co
     c.k_K = up("k_K");
     c.k_B = up("k_B");
     c.k_x = std::fmax(up("k_x"), 0.0);
+    c.skew_K = up("max_skew_K_s");
+    c.skew_B = up("max_skew_B_s");
     const Interval kpi = eigen_range(gains.K_P - gains.K_I / alpha), kd = eigen_range(gains.K_D),
                    ki = eigen_range(gains.K_I);
     c.lambda_max_K = std::fmax(up("max_lambda_max_K_s"), kpi.upper());

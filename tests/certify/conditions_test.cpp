@@ -41,6 +41,31 @@ TEST(Conditions, AlphaRangeMatchesHandComputation) {
   EXPECT_LT(r.lower.width(), 1e-12);
 }
 
+// A non-symmetric suspension adds ||alpha B_skew - K_skew|| to the coupling k_K k_x of (49):
+// the threshold rises by exactly that, and the range (50) narrows (the skew damping taken at
+// the ceiling a of (51)).
+TEST(Conditions, SkewSuspensionPartsRaiseThe49ThresholdAndNarrowThe50Range) {
+  ConditionConstants skewed = point_constants();
+  skewed.skew_K = Interval(3.0);
+  skewed.skew_B = Interval(2.0);
+  const Interval alpha(0.5);
+  const auto plain = evaluate_conditions(point_constants(), scalar_gains(200, 10, 30), alpha);
+  const auto with_skew = evaluate_conditions(skewed, scalar_gains(200, 10, 30), alpha);
+  const double k = 13.0 + 250.0 * 0.07, kkx = 250.0 * 0.07;
+  const double expected = 0.5 * 26.0 + std::pow(kkx + 3.0 + 0.5 * 2.0, 2) / (4 * 0.5 * (128.0 - k));
+  EXPECT_TRUE(find(with_skew, "49").threshold.contains(expected)) << to_string(find(with_skew, "49").threshold);
+  EXPECT_GT(find(with_skew, "49").threshold.lower(), find(plain, "49").threshold.upper());
+  const AlphaRange r0 = alpha_range(point_constants()), r1 = alpha_range(skewed);
+  ASSERT_TRUE(r0.exists && r1.exists);
+  EXPECT_GT(r1.lower.lower(), r0.lower.upper());
+  EXPECT_LT(r1.upper.upper(), r0.upper.lower() + 1e-12);
+  // Every alpha the narrowed range admits satisfies (49) with its own (smaller) skew coupling.
+  for (double t : {0.01, 0.5, 0.99}) {
+    const double a = r1.lower.upper() + t * (r1.upper.lower() - r1.lower.upper());
+    EXPECT_EQ(find(evaluate_conditions(skewed, scalar_gains(200, 10, 30), Interval(a)), "49").truth, Truth::kHolds) << a;
+  }
+}
+
 TEST(Conditions, AlphaRangeIsEmptyWhenTheSuspensionIsTooSoft) {
   ConditionConstants c = point_constants();
   c.B_min = Interval(1.0);  // c^2 < 4b

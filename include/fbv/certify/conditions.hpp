@@ -34,6 +34,11 @@ struct ConditionResult {
 // possible k_x (else the enclosure is unbounded above).
 struct ConditionConstants {
   Interval lambda_max_H, k_g, k_K, k_x, K_min, B_min;
+  // max ||skew part|| of K_s and B_s over the passive domain (0 for symmetric suspensions).
+  Interval skew_K{0.0}, skew_B{0.0};
+  // The coefficient of ||xd_p|| ||x~_p|| in V-dot: k_K k_x of (26) plus ||alpha B_skew - K_skew||,
+  // the cross term of non-symmetric suspension matrices (26) omits.
+  Interval coupling(const Interval& alpha) const { return k_K * k_x + skew_K + alpha * skew_B; }
   bool complete = true;     // false when a constant is not proven (e.g. k_x): all undecided
   std::string missing;
 };

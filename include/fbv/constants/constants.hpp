@@ -102,6 +102,8 @@ CertifiedConstant k_B(const RobotModel& robot, const ConstantsOptions& options);
 CertifiedConstant k_x(const RobotModel& robot, const ConstantsOptions& options);
 CertifiedConstant max_lambda_max_K_s(const RobotModel& robot, const ConstantsOptions& options);
 CertifiedConstant max_lambda_max_B_s(const RobotModel& robot, const ConstantsOptions& options);
+// name: max_skew_K_s or max_skew_B_s.
+CertifiedConstant max_skew(const RobotModel& robot, const std::string& name, const ConstantsOptions& options);
 // Over ||x_p|| <= k_x, given k_x's enclosure.
 CertifiedConstant min_lambda_min_K_s(const RobotModel& robot, const Interval& k_x, const ConstantsOptions& options);
 CertifiedConstant min_lambda_min_B_s(const RobotModel& robot, const Interval& k_x, const ConstantsOptions& options);
