@@ -225,7 +225,7 @@ fbverify simulate GAINS --from-region 100 --level 0.5   # region computed here; 
   cross-check pointed at is now closed: V̇ (31) assumes symmetric K_s and B_s; with the
   suspension force −K_s x_p the skew parts leave the cross term ẋ_pᵀ(αB_skew − K_skew)x̃_p, which
   (26) omits (the rover's K_s is slightly non-symmetric: ‖K_skew‖ ≤ 2.63 on its domain).
-  fbverify certifies `max_skew_K_s`, `max_skew_B_s` (max ‖(M − Mᵀ)/2‖₂ over the passive domain)
+  fbverify certifies `max_skew_K_s`, `max_skew_B_s` (max ‖(M − Mᵀ)/2‖_F/√2 ≥ ‖(M − Mᵀ)/2‖₂ over the passive domain)
   and adds max_skew_K_s + α max_skew_B_s to the coupling k_K k_x in (49), (50) and in ℓ.
 TEXT
 } | sed -e "s/DURATION_S/$DURATION/g" -e "s/CHECK_STEP_VALUE/$CHECK_STEP/g" >"$OUT"

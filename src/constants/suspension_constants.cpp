@@ -2,7 +2,7 @@
 //   k_K = n_p * max over P and i, j, k of |dK_s,ij/dx_k|   (27), likewise k_B (28);
 //   max_lambda_max_{K,B}_s over P, min_lambda_min_{K,B}_s over ||x_p|| <= k_x (48), (49),
 // eigenvalues of the symmetric part (K + K^T)/2: quadratic forms see only that part;
-//   max_skew_{K,B}_s = max over P of ||(M - M^T)/2||_2: the suspension force -K_s x~_p is not a
+//   max_skew_{K,B}_s = max over P of ||(M - M^T)/2||_F / sqrt(2) >= ||.||_2: the suspension force -K_s x~_p is not a
 // quadratic form, and in V-dot (31) the skew parts leave the cross term
 // xd_p^T (alpha B_skew - K_skew) x~_p, which (26) omits; the conditions add it to k_K k_x.
 #include <stdexcept>
@@ -40,19 +40,23 @@ std::unique_ptr<bnb::Objective> largest_partial_objective(const RobotModel& robo
   return std::make_unique<bnb::FunctionObjective<decltype(largest)>>(std::move(largest), n);
 }
 
-// ||S||_2^2 = lambda_max(S^T S) for the skew part S of M.
+// sum_{i<j} s_ij^2 = ||S||_F^2 / 2 for the skew part S of M: at least ||S||_2^2, because the
+// singular values of a skew matrix come in pairs (equal for n_p <= 3). A smooth scalar, unlike
+// lambda_max(S^T S), whose double eigenvalue makes eigen-bounds depend on the midpoints' basis
+// (a certificate's replay under --exact must reproduce the bound).
 std::unique_ptr<bnb::Objective> skew_norm_objective(const RobotModel& robot, Matrix which) {
-  auto gram = [&robot, which](const auto& x) {
-    using S = typename std::decay_t<decltype(x)>::Scalar;
-    const MatrixX<S> m = suspension_matrix<S>(robot, which, x);
-    // Entry by entry with an exact zero diagonal: m - m^T over intervals would leave [-w, w] there.
-    MatrixX<S> skew = MatrixX<S>::Constant(m.rows(), m.cols(), S(0.0));
+  const int n = robot.n_passive;
+  auto half_frobenius_sq = [&robot, which, n](auto x) {
+    using S = std::remove_const_t<typename decltype(x)::element_type>;
+    VectorX<S> xp(n);
+    for (int i = 0; i < n; ++i) xp[i] = x[i];
+    const MatrixX<S> m = suspension_matrix<S>(robot, which, xp);
+    S sum(0.0);
     for (Eigen::Index i = 0; i < m.rows(); ++i)
-      for (Eigen::Index j = 0; j < m.cols(); ++j)
-        if (i != j) skew(i, j) = (m(i, j) - m(j, i)) * S(0.5);
-    return MatrixX<S>(skew.transpose() * skew);
+      for (Eigen::Index j = i + 1; j < m.cols(); ++j) sum += sqr((m(i, j) - m(j, i)) * S(0.5));
+    return sum;
   };
-  return std::make_unique<MatrixEigenObjective<decltype(gram)>>(std::move(gram), robot.n_passive, EigenQuantity::kLargest);
+  return std::make_unique<bnb::FunctionObjective<decltype(half_frobenius_sq)>>(std::move(half_frobenius_sq), n);
 }
 
 std::unique_ptr<bnb::Objective> eigenvalue_objective(const RobotModel& robot, Matrix which, EigenQuantity quantity,
@@ -122,7 +126,7 @@ CertifiedConstant max_lambda_max_B_s(const RobotModel& robot, const ConstantsOpt
 }
 CertifiedConstant max_skew(const RobotModel& robot, const std::string& name, const ConstantsOptions& options) {
   CertifiedConstant c = detail::solve(constant_problem(robot, name), options);
-  c.note = "max ||(M - M^T)/2||_2; searched on its square (cover bounds are of the square)";
+  c.note = "max ||(M - M^T)/2||_F / sqrt(2) >= its spectral norm; searched on the square (cover bounds are of the square)";
   return c;
 }
 
