@@ -160,7 +160,8 @@ Regenerate with `scripts/simulation-docs.sh` (DURATION=DURATION_S; here CHECK_ST
 equilibrium. `fbverify simulate GAINS --from-region N` puts that to the test on the model MuJoCo
 integrates (code: `include/fbv/simulate/region_check.hpp`, `src/simulate/region_check.cpp`;
 results on both models: [benchmarks/results/from-region.md](../benchmarks/results/from-region.md),
-`scripts/from-region.sh`).
+N = 1000 each inside the shipped proven regions `docs/figures/<case>-certified/region.json`, no
+counterexample; `scripts/from-region.sh`).
 
 ```sh
 fbverify region models/rover/gains-certified.yaml --out build/region
