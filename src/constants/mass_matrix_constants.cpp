@@ -19,7 +19,8 @@ ConstantProblem detail::mass_matrix_problem(const RobotModel& robot, const std::
   };
   ConstantProblem p = problem_over(robot, name, largest ? Sense::kSupremum : Sense::kInfimum, false);
   p.objective = std::make_unique<MatrixEigenObjective<decltype(h)>>(
-      std::move(h), robot.nq(), largest ? EigenQuantity::kLargest : EigenQuantity::kSmallest);
+      std::move(h), robot.nq(), largest ? EigenQuantity::kLargest : EigenQuantity::kSmallest, BoxConstraint{},
+      largest ? 1 : 2);
   return p;
 }
 

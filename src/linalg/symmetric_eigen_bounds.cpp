@@ -54,7 +54,7 @@ bool proves(const Congruence& c, double mu, double sign) {
 // sign = +1 bounds lambda_max from above, sign = -1 lambda_min from below.
 double prove_bound(const Congruence& c, double candidate, double inner, double outer, double sign, int steps) {
   double proven = outer;
-  const double scale = std::max({std::fabs(candidate), std::fabs(outer), 1e-300});
+  const double scale = std::max({std::fabs(candidate), std::isfinite(outer) ? std::fabs(outer) : 0.0, 1e-300});
   for (double margin = 1e-15; margin < 1e-5; margin *= 100) {
     const double mu = candidate + sign * margin * scale;
     if (sign * (mu - proven) >= 0) break;
@@ -150,7 +150,7 @@ std::optional<Eigen::MatrixXd> eigenvectors_of(const Eigen::MatrixXd& centre) {
   return es.eigenvectors();
 }
 
-EigenvalueBounds only(const Gershgorin& g) { return {-INFINITY, g.upper, g.lower, INFINITY}; }
+EigenvalueBounds only(const Gershgorin& g) { return {-INFINITY, g.upper, g.lower, INFINITY, {}, {}}; }
 
 }  // namespace
 
@@ -201,6 +201,74 @@ EigenvalueBounds symmetric_eigenvalue_bounds(const CentredMatrix& m, int tighten
     }
   }
   return b;
+}
+
+std::optional<EigenvalueBounds> vertex_eigenvalue_bounds(const TaylorMatrix& m, EigenSide side, int max_vertices) {
+  require_upward_rounding();
+  std::vector<std::size_t> varying;
+  for (std::size_t k = 0; k < m.gradient.size(); ++k) {
+    const bool zero = std::all_of(m.gradient[k].data(), m.gradient[k].data() + m.gradient[k].size(),
+                                  [](const Interval& e) { return e.is_point() && e.lower() == 0.0; });
+    if (!zero && !m.offsets[k].is_point()) varying.push_back(k);
+  }
+  if (varying.size() >= 31 || (std::size_t{1} << varying.size()) > static_cast<std::size_t>(max_vertices)) return std::nullopt;
+  const Eigen::Index n = m.centre.rows();
+  Eigen::MatrixXd mid(n, n);
+  gershgorin(m.centre, &mid);
+  const auto x = eigenvectors_of(mid);
+  if (!x) return std::nullopt;
+  // Every term in the centre's eigenbasis, transformed before it is summed (as in the centred
+  // form above): the remainder's terms keep the cancellations the eigen-directions see.
+  const bool smallest = side == EigenSide::kSmallest;
+  const Eigen::Index extreme_direction = smallest ? 0 : n - 1;  // X's columns ascend
+  std::vector<double> sensitivity(m.gradient.size(), 0.0);
+  const Congruence centre = congruence(m.centre, *x);
+  IntervalMatrixX fixed = centre.t;
+  for (std::size_t t = 0; t < m.remainder_terms.size(); ++t) {
+    if (m.remainder_multipliers[t].is_point() && m.remainder_multipliers[t].lower() == 0.0) continue;
+    const IntervalMatrixX term = congruence(m.remainder_terms[t], *x).t;
+    fixed += term * m.remainder_multipliers[t];
+    const double curvature = term(extreme_direction, extreme_direction).magnitude();
+    const auto [k, l] = m.remainder_coordinates[t];
+    sensitivity[k] += curvature * m.offsets[l].magnitude() * (k == l ? 2.0 : 1.0);
+    if (l != k) sensitivity[l] += curvature * m.offsets[k].magnitude();
+  }
+  std::vector<IntervalMatrixX> slopes;
+  for (std::size_t k : varying) {
+    slopes.push_back(congruence(m.gradient[k], *x).t);
+    sensitivity[k] += slopes.back()(extreme_direction, extreme_direction).magnitude();
+  }
+
+  const double sign = smallest ? -1.0 : 1.0;
+  EigenvalueBounds out{-INFINITY, INFINITY, -INFINITY, INFINITY, {}, {}};
+  (smallest ? out.min_sensitivity : out.max_sensitivity) = sensitivity;
+  double extreme = smallest ? INFINITY : -INFINITY;
+  // Vertices of the enclosure of the offsets contain the true offsets' box: a concave function's
+  // minimum over the larger box is no larger.
+  for (std::size_t v = 0; v < (std::size_t{1} << varying.size()); ++v) {
+    Congruence c{fixed, centre.g};
+    for (std::size_t b = 0; b < varying.size(); ++b) {
+      const Interval& d = m.offsets[varying[b]];
+      c.t += slopes[b] * Interval((v >> b) & 1 ? d.upper() : d.lower());
+    }
+    // The vertex's own extreme eigenvalue (of the midpoint, nearly diagonal in this basis) is
+    // the first candidate: with a narrow remainder it proves at once, and exactly. Otherwise
+    // Gershgorin's disc, then bisection towards it.
+    Eigen::MatrixXd t_mid(n, n);
+    gershgorin(c.t, &t_mid);
+    const Eigen::VectorXd ev = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(t_mid, Eigen::EigenvaluesOnly).eigenvalues();
+    const double estimate = smallest ? ev[0] : ev[n - 1];
+    double proven = prove_bound(c, estimate, estimate, sign * INFINITY, sign, 0);
+    if (std::isinf(proven)) {
+      const Gershgorin g = gershgorin(c.t);
+      proven = prove_bound(c, smallest ? std::min(g.lower, estimate) : std::max(g.upper, estimate), estimate,
+                           sign * INFINITY, sign, 8);
+    }
+    extreme = smallest ? std::min(extreme, proven) : std::max(extreme, proven);
+    if (std::isinf(extreme)) break;  // a vertex without a proof: no bound
+  }
+  (smallest ? out.min_lower : out.max_upper) = extreme;
+  return out;
 }
 
 }  // namespace fbv

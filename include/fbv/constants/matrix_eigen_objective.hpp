@@ -12,6 +12,10 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <optional>
+#include <tuple>
+#include <utility>
+#include <vector>
 
 #include "fbv/bnb/maximize.hpp"
 #include "fbv/core/dual.hpp"
@@ -33,8 +37,13 @@ using BoxConstraint = std::function<bool(const bnb::Box&)>;  // true: certainly 
 template <class F>
 class MatrixEigenObjective : public bnb::Objective {
  public:
-  MatrixEigenObjective(F f, int dimension, EigenQuantity q, BoxConstraint infeasible = {})
-      : f_(std::move(f)), n_(dimension), quantity_(q), infeasible_(std::move(infeasible)) {}
+  // taylor_order 2 adds the second-order Taylor form (one nested dual pass over the box and a
+  // first-order one at the centre). Its remainder is the Hessian over the box times the offsets'
+  // products: where the first-order form's error is the slopes' spurious width (dependency
+  // across long kinematic chains) times the offsets, a second-order error, it becomes third
+  // order, and a flat eigenvalue (lambda_min_H) is bounded with far fewer boxes.
+  MatrixEigenObjective(F f, int dimension, EigenQuantity q, BoxConstraint infeasible = {}, int taylor_order = 1)
+      : f_(std::move(f)), n_(dimension), quantity_(q), infeasible_(std::move(infeasible)), taylor_order_(taylor_order) {}
 
   int dimension() const override { return n_; }
 
@@ -46,13 +55,21 @@ class MatrixEigenObjective : public bnb::Objective {
       return e;
     }
     using D = Dual<Interval, Eigen::Dynamic>;
-    VectorX<D> xd(n_);
-    for (int i = 0; i < n_; ++i) xd[i] = D::variable(box[i], i, n_);
-    const MatrixX<D> md = f_(xd);
     const auto c = bnb::midpoint(box);
-    VectorX<Interval> xc(n_);
-    for (int i = 0; i < n_; ++i) xc[i] = Interval(c[i]);
-    const MatrixX<Interval> mc = f_(xc);
+    MatrixX<D> md;
+    std::optional<TaylorMatrix> taylor2;
+    MatrixX<Interval> mc;
+    if (taylor_order_ >= 2) {
+      std::tie(md, taylor2) = second_order_form(box, c);
+      mc = taylor2->centre;
+    } else {
+      VectorX<D> xd(n_);
+      for (int i = 0; i < n_; ++i) xd[i] = D::variable(box[i], i, n_);
+      md = f_(xd);
+      VectorX<Interval> xc(n_);
+      for (int i = 0; i < n_; ++i) xc[i] = Interval(c[i]);
+      mc = f_(xc);
+    }
 
     const Eigen::Index m = md.rows();
     CentredMatrix cm{symmetric_part(mc), std::vector<IntervalMatrixX>(n_, IntervalMatrixX(m, m)), {},
@@ -73,7 +90,8 @@ class MatrixEigenObjective : public bnb::Objective {
       cm.slopes[k] = symmetric_part(cm.slopes[k]);
       cm.offsets.push_back(box[k] - Interval(c[k]));
     }
-    const EigenvalueBounds b = symmetric_eigenvalue_bounds(cm, 30);
+    EigenvalueBounds b = symmetric_eigenvalue_bounds(cm, 30);
+    if (taylor2) tighten_by_vertices(*taylor2, b);
     e.value = value_of(b);
     // The smear rule's gradient (any choice of side is sound): the bounded eigenvalue's
     // sensitivity when the eigen-bounds computed one, else the largest entry of dM/dx_k.
@@ -120,10 +138,107 @@ class MatrixEigenObjective : public bnb::Objective {
     return Interval::entire();
   }
 
+  // Both proven sides of the second-order bound (vertex_eigenvalue_bounds) narrow b's.
+  // Bisection then follows the second-order form's sensitivities: the first-order slopes' widths
+  // are mostly the dependency this form removes.
+  void tighten_by_vertices(const TaylorMatrix& t, EigenvalueBounds& b) const {
+    if (quantity_ != EigenQuantity::kLargest)
+      if (const auto v = vertex_eigenvalue_bounds(t, EigenSide::kSmallest)) {
+        b.min_lower = std::fmax(b.min_lower, v->min_lower);
+        b.min_sensitivity = v->min_sensitivity;
+      }
+    if (quantity_ != EigenQuantity::kSmallest)
+      if (const auto v = vertex_eigenvalue_bounds(t, EigenSide::kLargest)) {
+        b.max_upper = std::fmin(b.max_upper, v->max_upper);
+        b.max_sensitivity = v->max_sensitivity;
+      }
+  }
+
+  // M on the box as nested duals (its value and slopes over the box, for the first-order
+  // form), and the second-order Taylor form about c, symmetrised:
+  //   M(x) in M(c) + sum_k dM/dx_k(c) d_k + [sum_k H_kk d_k^2 / 2 + sum_{k<l} H_kl d_k d_l],
+  // d = x - c, the Hessian H over the box (Lagrange remainder: its point lies in the box).
+  // Nested duals of fixed size: a dynamic one carries 17 x 17 intervals whatever n is.
+  std::pair<MatrixX<Dual<Interval, Eigen::Dynamic>>, TaylorMatrix> second_order_form(
+      const bnb::Box& box, const std::vector<double>& c) const {
+    switch (n_) {
+      case 1: return second_order_form<1>(box, c);
+      case 2: return second_order_form<2>(box, c);
+      case 3: return second_order_form<3>(box, c);
+      case 4: return second_order_form<4>(box, c);
+      case 5: return second_order_form<5>(box, c);
+      case 6: return second_order_form<6>(box, c);
+      case 7: return second_order_form<7>(box, c);
+      case 8: return second_order_form<8>(box, c);
+      default: return second_order_form<Eigen::Dynamic>(box, c);
+    }
+  }
+
+  template <int N>
+  std::pair<MatrixX<Dual<Interval, Eigen::Dynamic>>, TaylorMatrix> second_order_form(
+      const bnb::Box& box, const std::vector<double>& c) const {
+    using D = Dual<Interval, N>;
+    using D2 = Dual<D, N>;
+    VectorX<D2> x2(n_);
+    for (int i = 0; i < n_; ++i) x2[i] = D2::variable(D::variable(box[i], i, n_), i, n_);
+    const MatrixX<D2> m2 = f_(x2);
+    VectorX<D> xc(n_);
+    for (int i = 0; i < n_; ++i) xc[i] = D::variable(Interval(c[i]), i, n_);
+    const MatrixX<D> m1 = f_(xc);
+
+    const Eigen::Index m = m2.rows();
+    using DynamicDual = Dual<Interval, Eigen::Dynamic>;
+    MatrixX<DynamicDual> first(m, m);
+    TaylorMatrix t{IntervalMatrixX(m, m), std::vector<IntervalMatrixX>(n_, IntervalMatrixX::Constant(m, m, Interval(0.0))),
+                   {}, {}, {}, {}};
+    for (int k = 0; k < n_; ++k) t.offsets.push_back(box[k] - Interval(c[k]));
+    // Term (k, l), k <= l: H_kk / 2 times d_k^2, H_kl times d_k d_l.
+    std::vector<IntervalMatrixX> hessian(n_ * n_, IntervalMatrixX::Constant(m, m, Interval(0.0)));
+    for (Eigen::Index i = 0; i < m; ++i)
+      for (Eigen::Index j = 0; j < m; ++j) {
+        const D2& entry = m2(i, j);
+        first(i, j) = DynamicDual(entry.value().value(), to_dynamic(entry.value()));
+        t.centre(i, j) = m1(i, j).value();
+        if (!m1(i, j).is_constant())
+          for (int k = 0; k < n_; ++k) t.gradient[k](i, j) = m1(i, j).gradient()[k];
+        if (entry.is_constant()) continue;
+        for (int k = 0; k < n_; ++k) {
+          const D& dk = entry.gradient()[k];
+          if (dk.is_constant()) continue;
+          hessian[k * n_ + k](i, j) = dk.gradient()[k] * Interval(0.5);
+          for (int l = k + 1; l < n_; ++l) {
+            // H_kl = H_lk: either enclosure holds, so their intersection does.
+            Interval h = dk.gradient()[l];
+            const D& dl = entry.gradient()[l];
+            if (!dl.is_constant())
+              if (const auto both = intersection(h, dl.gradient()[k])) h = *both;
+            hessian[k * n_ + l](i, j) = h;
+          }
+        }
+      }
+    t.centre = symmetric_part(t.centre);
+    for (auto& g : t.gradient) g = symmetric_part(g);
+    for (int k = 0; k < n_; ++k)
+      for (int l = k; l < n_; ++l) {
+        t.remainder_terms.push_back(symmetric_part(hessian[k * n_ + l]));
+        t.remainder_multipliers.push_back(k == l ? sqr(t.offsets[k]) : t.offsets[k] * t.offsets[l]);
+        t.remainder_coordinates.emplace_back(k, l);
+      }
+    return {std::move(first), std::move(t)};
+  }
+
+  template <int N>
+  typename Dual<Interval, Eigen::Dynamic>::Gradient to_dynamic(const Dual<Interval, N>& d) const {
+    typename Dual<Interval, Eigen::Dynamic>::Gradient g(n_);
+    for (int k = 0; k < n_; ++k) g[k] = d.is_constant() ? Interval(0.0) : d.gradient()[k];
+    return g;
+  }
+
   F f_;
   int n_;
   EigenQuantity quantity_;
   BoxConstraint infeasible_;
+  int taylor_order_;
 };
 
 }  // namespace fbv

@@ -12,6 +12,8 @@
 #include "fbv/core/eigen.hpp"
 #include "fbv/core/interval.hpp"
 
+#include <optional>
+#include <utility>
 #include <vector>
 
 namespace fbv {
@@ -48,6 +50,36 @@ struct CentredMatrix {
   IntervalMatrixX natural;
 };
 EigenvalueBounds symmetric_eigenvalue_bounds(const CentredMatrix& m, int tightening_steps = 4);
+
+// The second-order Taylor form of a symmetric M on a box: M(x) = centre + sum_k gradient[k] d_k
+// + R(x) with d = x - c in `offsets`, for every x in the box.
+struct TaylorMatrix {
+  IntervalMatrixX centre;
+  std::vector<IntervalMatrixX> gradient;
+  std::vector<Interval> offsets;
+  // R(x) in sum_t remainder_terms[t] * remainder_multipliers[t] (Hessian blocks times the
+  // offsets' products), kept apart so that each is transformed into the eigenbasis alone.
+  std::vector<IntervalMatrixX> remainder_terms;
+  std::vector<Interval> remainder_multipliers;
+  std::vector<std::pair<std::size_t, std::size_t>> remainder_coordinates;  // (k, l): the Hessian block's
+};
+
+enum class EigenSide { kSmallest, kLargest };
+
+// For each R in [R], lambda_min(A(d) + R) is concave in d (a minimum of functions linear in d,
+// A(d) = centre + sum_k gradient[k] d_k), and so is its minimum over [R]; lambda_max is convex.
+// Over the box of offsets their extremes are therefore at its vertices:
+//   lambda_min(M(x)) >= min over vertices v of (the proven lambda_min lower bound of A_v + R, any R in [R]),
+// likewise lambda_max. The linear variation costs nothing, however close the eigenvalues are
+// (bounding M's enclosure at once loses |first-order off-diagonal|^2 / gap, decorrelated): only
+// the remainder's width is lost, and its large entries in directions of large eigenvalues only
+// through the congruence's Schur complements.
+// Returns the proven side (min_lower or max_upper; the other fields are infinite) and that
+// side's sensitivity per coordinate k: |dλ/dx_k| at the centre plus the curvature terms times the
+// offsets, as seen from the centre's extreme eigen-direction (what bisecting x_k can gain), or nothing
+// when the box has more than max_vertices vertices (coordinates with a zero gradient or a
+// point offset do not count).
+std::optional<EigenvalueBounds> vertex_eigenvalue_bounds(const TaylorMatrix& m, EigenSide side, int max_vertices = 256);
 
 // (M + M^T) / 2, enclosed.
 IntervalMatrixX symmetric_part(const IntervalMatrixX& m);
