@@ -17,10 +17,19 @@ ConstantProblem detail::mass_matrix_problem(const RobotModel& robot, const std::
     else
       return mass_matrix_of<S>(robot.rigid, x);
   };
+  using Objective = MatrixEigenObjective<decltype(h)>;
+  // lambda_min(H) is flat (planar arm: 0.01542 to 0.01581 over the whole domain), so its lower
+  // bound needs a fine cover of all of it: the second-order form's error (about 0.5 r^3 against
+  // 0.2-0.7 r^2 first-order, boxes of half-width r) pays for its 4x dearer boxes on the planar
+  // model (gap after 300 s on one thread: 9.9e-3 against 1.1e-1). With six coordinates a box
+  // costs 16x more (49-component nested duals, 32 vertices) and the rover's bound is far worse
+  // under any budget tried (60 s: -0.49 against -0.064), so larger models stay first-order.
+  // lambda_max(H) is not flat and reaches its gap first-order.
+  const int order = !largest && robot.nq() <= Objective::kMaxSecondOrderDimension ? 2 : 1;
   ConstantProblem p = problem_over(robot, name, largest ? Sense::kSupremum : Sense::kInfimum, false);
-  p.objective = std::make_unique<MatrixEigenObjective<decltype(h)>>(
-      std::move(h), robot.nq(), largest ? EigenQuantity::kLargest : EigenQuantity::kSmallest, BoxConstraint{},
-      largest ? 1 : 2);
+  p.objective = std::make_unique<Objective>(std::move(h), robot.nq(),
+                                            largest ? EigenQuantity::kLargest : EigenQuantity::kSmallest, BoxConstraint{},
+                                            order);
   return p;
 }
 

@@ -13,6 +13,8 @@
 #include <functional>
 #include <limits>
 #include <optional>
+#include <stdexcept>
+#include <string>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -41,9 +43,15 @@ class MatrixEigenObjective : public bnb::Objective {
   // first-order one at the centre). Its remainder is the Hessian over the box times the offsets'
   // products: where the first-order form's error is the slopes' spurious width (dependency
   // across long kinematic chains) times the offsets, a second-order error, it becomes third
-  // order, and a flat eigenvalue (lambda_min_H) is bounded with far fewer boxes.
+  // order, and a flat eigenvalue (lambda_min_H) is bounded with far fewer boxes. Only for
+  // dimension <= kMaxSecondOrderDimension: the nested duals are instantiated for those sizes.
+  static constexpr int kMaxSecondOrderDimension = 4;
   MatrixEigenObjective(F f, int dimension, EigenQuantity q, BoxConstraint infeasible = {}, int taylor_order = 1)
-      : f_(std::move(f)), n_(dimension), quantity_(q), infeasible_(std::move(infeasible)), taylor_order_(taylor_order) {}
+      : f_(std::move(f)), n_(dimension), quantity_(q), infeasible_(std::move(infeasible)), taylor_order_(taylor_order) {
+    if (taylor_order_ >= 2 && n_ > kMaxSecondOrderDimension)
+      throw std::invalid_argument("MatrixEigenObjective: the second-order form needs dimension <= " +
+                                  std::to_string(kMaxSecondOrderDimension));
+  }
 
   int dimension() const override { return n_; }
 
@@ -161,16 +169,12 @@ class MatrixEigenObjective : public bnb::Objective {
   // Nested duals of fixed size: a dynamic one carries 17 x 17 intervals whatever n is.
   std::pair<MatrixX<Dual<Interval, Eigen::Dynamic>>, TaylorMatrix> second_order_form(
       const bnb::Box& box, const std::vector<double>& c) const {
+    static_assert(kMaxSecondOrderDimension == 4);
     switch (n_) {
       case 1: return second_order_form<1>(box, c);
       case 2: return second_order_form<2>(box, c);
       case 3: return second_order_form<3>(box, c);
-      case 4: return second_order_form<4>(box, c);
-      case 5: return second_order_form<5>(box, c);
-      case 6: return second_order_form<6>(box, c);
-      case 7: return second_order_form<7>(box, c);
-      case 8: return second_order_form<8>(box, c);
-      default: return second_order_form<Eigen::Dynamic>(box, c);
+      default: return second_order_form<4>(box, c);
     }
   }
 
