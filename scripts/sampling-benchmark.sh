@@ -97,7 +97,7 @@ EOF
 
 ## Notes
 
-- Timings are wall-clock on a machine shared with concurrent builds; they are indicative only.
+- Timings are wall-clock; the load average in the header says how busy the machine was (above 2: shared with other jobs, so indicative only).
 - fbverify's enclosure contains the exact constant; a sampled value can only approach it from the
   attained side. Where NM-single, NM-multi and random agree with fbverify's attained value, the
   remaining shortfall is fbverify's unclosed gap, not a sampling error; where they fall below the
