@@ -14,6 +14,13 @@ include(FloatingPointFlags)
 fbv_refuse_unsafe_math()
 # Project-wide: tests and benchmarks are built with exactly the release binary's FP flags.
 add_compile_options(${FBV_FP_FLAGS} -Wall -Wextra)
+# Aggregates are brace-initialised by their leading members on purpose ({file}, Style{stroke,
+# width}): the rest have default member initialisers, which GCC's warning ignores (Clang's does).
+add_compile_options(-Wno-missing-field-initializers)
+# GCC 12 reports -Wrestrict on std::string's operator+ at -O3, a false positive (GCC PR 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 
 option(FBV_BUILD_TESTS "Build the test suite" ON)
 option(FBV_BUILD_BENCHMARKS "Build the benchmarks" ON)

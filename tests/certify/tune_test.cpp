@@ -75,7 +75,7 @@ TEST(Tune, BoundsFlipTheConditions46And47) {
           c, scalar_gains(Interval(b.K_P.upper() * (1 - eps)), k_I, Interval(b.K_D.upper() * (1 - eps))), alpha);
       for (const char* id : {"46", "47"}) {
         EXPECT_NE(truth_of(below, id), Truth::kHolds) << id;
-        if (exact) EXPECT_EQ(truth_of(below, id), Truth::kViolated) << id;
+        if (exact) { EXPECT_EQ(truth_of(below, id), Truth::kViolated) << id; }
       }
     }
   }

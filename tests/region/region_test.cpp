@@ -124,7 +124,7 @@ TEST(Region, LevelsHoldAtSampledPoints) {
     if (!(psi(c, n) < sound.level)) continue;
     ++checked;
     EXPECT_LE(n.xp, c.passive_reach);
-    if (std::hypot(std::hypot(n.xp, n.xa), std::hypot(n.vp, n.va)) > ball.radius) EXPECT_LT(ell(c, n), 0.0);
+    if (std::hypot(std::hypot(n.xp, n.xa), std::hypot(n.vp, n.va)) > ball.radius) { EXPECT_LT(ell(c, n), 0.0); }
   }
   EXPECT_GT(checked, 100);
   const XiCoefficients paper = xi_paper_coefficients(c);

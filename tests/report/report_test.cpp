@@ -140,8 +140,8 @@ TEST(Report, EveryConditionHasARowWithItsVerdict) {
     EXPECT_NE(tr.find("<td>lambda_min(K_" + c.id + ") &gt; alpha lambda_max(H)</td><td>" + label + "</td>"), std::string::npos)
         << tr;
     EXPECT_NE(tr.find("class=\"" + std::string(c.decides ? to_string(c.truth) : "info") + "\""), std::string::npos) << tr;
-    if (c.decides && c.truth == Truth::kViolated) EXPECT_NE(tr.find("raise K_" + c.id), std::string::npos) << tr;
-    if (c.decides && c.truth == Truth::kUndecided) EXPECT_NE(tr.find("tighten k_g"), std::string::npos) << tr;
+    if (c.decides && c.truth == Truth::kViolated) { EXPECT_NE(tr.find("raise K_" + c.id), std::string::npos) << tr; }
+    if (c.decides && c.truth == Truth::kUndecided) { EXPECT_NE(tr.find("tighten k_g"), std::string::npos) << tr; }
   }
   // Every Markdown table (a block of | lines): a header, its rule, rows with as many cells
   // (unescaped |) as the header.
@@ -202,7 +202,9 @@ TEST(Report, EscapesTextFromInputFiles) {
   EXPECT_NE(md.find("odd \\<\\&\"\\> here"), std::string::npos) << md;
   EXPECT_NE(md.find("| \\<script\\>alert('x')\\</script\\> \\| \\*not bold\\* |"), std::string::npos) << md;
   for (std::size_t at = md.find_first_of("<>&"); at != std::string::npos; at = md.find_first_of("<>&", at + 1))
-    if (md.compare(at - 1, 2, "\n>") != 0) EXPECT_EQ(md[at - 1], '\\') << md.substr(at - 10, 20);  // not the quote
+    if (md.compare(at - 1, 2, "\n>") != 0) {  // not the quote
+      EXPECT_EQ(md[at - 1], '\\') << md.substr(at - 10, 20);
+    }
 }
 
 TEST(Report, HtmlIsOneFileWithoutNetworkReferences) {
@@ -287,9 +289,9 @@ TEST(Report, MarginChartHasAColouredBarPerDecidingCondition) {
     const Truth t = deciding[i]->truth;
     EXPECT_STREQ(bar->Attribute("fill"), t == H ? "#2e7d32" : t == V ? "#c62828" : "#9e9e9e");
     const double x = std::stod(bar->Attribute("x")), right = x + std::stod(bar->Attribute("width"));
-    if (t == H) EXPECT_DOUBLE_EQ(x, zero);
-    if (t == V) EXPECT_DOUBLE_EQ(right, zero);
-    if (t == U) EXPECT_TRUE(x < zero && zero < right);
+    if (t == H) { EXPECT_DOUBLE_EQ(x, zero); }
+    if (t == V) { EXPECT_DOUBLE_EQ(right, zero); }
+    if (t == U) { EXPECT_TRUE(x < zero && zero < right); }
   }
   EXPECT_EQ(i, deciding.size());
 }
@@ -308,9 +310,9 @@ TEST(Report, RelativeMarginHasTheSignOfTheVerdict) {
     const report::Bounds m = report::relative_margin(c);
     ASSERT_LE(m.lower, m.upper);
     ASSERT_TRUE(-1 <= m.lower && m.upper <= 1);
-    if (c.truth == H) ASSERT_GT(m.lower, 0);
-    if (c.truth == V) ASSERT_LE(m.upper, 0);
-    if (c.truth == U) ASSERT_TRUE(m.lower <= 0 && 0 <= m.upper);
+    if (c.truth == H) { ASSERT_GT(m.lower, 0); }
+    if (c.truth == V) { ASSERT_LE(m.upper, 0); }
+    if (c.truth == U) { ASSERT_TRUE(m.lower <= 0 && 0 <= m.upper); }
   }
 }
 
