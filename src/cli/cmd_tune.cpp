@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "fbv/certify/conditions.hpp"
 #include "fbv/certify/tune.hpp"
 #include "fbv/exit_codes.hpp"
 #include "fbv/io/constants_json.hpp"
@@ -104,7 +105,9 @@ int tune_command(const TuneArgs& a) {
   const RobotModel robot = load_robot_model(a.model);
   if (robot.n_passive == 0)
     throw InputError({a.model}, "the model has no passive coordinates: conditions (48)-(50) need a suspension");
-  const ConstantsReport report = compute_constants(robot, constants_options(a.search, a.json));
+  // Only what (45)-(50) read, as --certify: tuning never needs k_C, lambda_min_H, max_norm_g or k_B.
+  const ConstantsReport report =
+      compute_constants(robot, constants_options(a.search, a.json), constants_the_conditions_use());
   const ConditionConstants constants = condition_constants(report);
   const Tuning t = tune(constants, {a.alpha, a.k_I, a.margin});
   if (a.json)
