@@ -45,6 +45,11 @@ nlohmann::json result_json(Verdict verdict, double alpha, bool alpha_chosen, con
   j["assumptions"] = report::certification_assumptions();
   j["alpha"] = alpha;
   j["alpha_chosen_by_fbverify"] = alpha_chosen;
+  // The range (50) itself, so that a CI gate can place another alpha without parsing advice text:
+  // the enclosures of both ends and, when it certainly exists, the proven open interval between them.
+  const AlphaRange range = alpha_range(condition_constants(report));
+  j["alpha_range"] = {{"exists", range.exists}, {"lower_end", interval_json(range.lower)}, {"upper_end", interval_json(range.upper)}};
+  j["alpha_range"]["proven"] = range.exists ? nlohmann::json::array({range.lower.upper(), range.upper.lower()}) : nlohmann::json();
   j["conditions"] = nlohmann::json::array();
   for (const auto& r : conditions) {
     nlohmann::json c;

@@ -3,6 +3,8 @@
 // certifies, an empty alpha range and a bad --alpha have their documented exit codes.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "cli/run_fbverify.hpp"
 #include "fbv/exit_codes.hpp"
 
@@ -28,6 +30,14 @@ TEST(TuneCli, SuggestedGainsFileCertifiesWithTheSameBudget) {
   const test::Run certified = run_fbverify(dir, "--certify " + quoted(gains) + kBudget);
   EXPECT_EQ(certified.exit_code, exit_code::kSuccess) << certified.out << certified.err;
   EXPECT_EQ(certified.out.rfind("CERTIFIED", 0), 0u) << certified.out;
+  // The JSON gives the proven range (50), and the tuned alpha lies inside it.
+  const test::Run as_json = run_fbverify(dir, "--certify " + quoted(gains) + kBudget + " --json");
+  ASSERT_EQ(as_json.exit_code, exit_code::kSuccess) << as_json.out << as_json.err;
+  const nlohmann::json j = nlohmann::json::parse(as_json.out);
+  ASSERT_TRUE(j.at("alpha_range").at("exists").get<bool>()) << as_json.out;
+  const auto proven = j.at("alpha_range").at("proven");
+  EXPECT_LT(proven.at(0).get<double>(), j.at("alpha").get<double>());
+  EXPECT_LT(j.at("alpha").get<double>(), proven.at(1).get<double>());
   for (const char* file : {"tune-kd.svg", "tune-kp.svg", "tune-kd.csv", "tune-kp.csv"})
     EXPECT_TRUE(std::filesystem::exists(dir.path() / "figures" / file)) << file;
   EXPECT_NE(read_all(dir.path() / "figures" / "tune-kp.svg").find("chosen: alpha = "), std::string::npos);
