@@ -209,7 +209,8 @@ std::optional<EigenvalueBounds> vertex_eigenvalue_bounds(const TaylorMatrix& m, 
   for (std::size_t k = 0; k < m.gradient.size(); ++k) {
     const bool zero = std::all_of(m.gradient[k].data(), m.gradient[k].data() + m.gradient[k].size(),
                                   [](const Interval& e) { return e.is_point() && e.lower() == 0.0; });
-    if (!zero && !m.offsets[k].is_point()) varying.push_back(k);
+    const bool fixed_at_centre = m.offsets[k].is_point() && m.offsets[k].lower() == 0.0;
+    if (!zero && !fixed_at_centre) varying.push_back(k);
   }
   if (varying.size() >= 31 || (std::size_t{1} << varying.size()) > static_cast<std::size_t>(max_vertices)) return std::nullopt;
   const Eigen::Index n = m.centre.rows();

@@ -184,6 +184,18 @@ TEST(VertexEigenvalueBounds, ExactForLinearVariationOfAClusteredSpectrum) {
   EXPECT_LT(c.min_lower, exact - 1e-5);  // what the vertex form gains here
 }
 
+// A coordinate held at a point that is not the centre still moves the matrix: its term counts.
+TEST(VertexEigenvalueBounds, ANonZeroPointOffsetStillShiftsTheMatrix) {
+  RoundingScope rounding;
+  const IntervalMatrixX centre = Eigen::MatrixXd(Eigen::Vector2d(1.0, 2.0).asDiagonal()).cast<Interval>();
+  const IntervalMatrixX slope = Eigen::MatrixXd(Eigen::Vector2d(-1.0, 0.0).asDiagonal()).cast<Interval>();
+  const TaylorMatrix t{centre, {slope}, {Interval(0.5)}, {}, {}, {}};
+  const auto v = vertex_eigenvalue_bounds(t, EigenSide::kSmallest);  // lambda_min = 1 - 0.5
+  ASSERT_TRUE(v);
+  EXPECT_LE(v->min_lower, 0.5);
+  EXPECT_GT(v->min_lower, 0.5 - 1e-12);
+}
+
 TEST(VertexEigenvalueBounds, RefusesTooManyVertices) {
   RoundingScope rounding;
   std::mt19937_64 rng(5);

@@ -78,7 +78,7 @@ enum class EigenSide { kSmallest, kLargest };
 // side's sensitivity per coordinate k: |dλ/dx_k| at the centre plus the curvature terms times the
 // offsets, as seen from the centre's extreme eigen-direction (what bisecting x_k can gain), or nothing
 // when the box has more than max_vertices vertices (coordinates with a zero gradient or a
-// point offset do not count).
+// an offset of exactly zero do not count).
 std::optional<EigenvalueBounds> vertex_eigenvalue_bounds(const TaylorMatrix& m, EigenSide side, int max_vertices = 256);
 
 // (M + M^T) / 2, enclosed.
