@@ -13,6 +13,7 @@ GainsVerdict certify_gains(const RobotModel& robot, const Gains& gains, const Co
   v.alpha_enclosure = alpha.enclosure;
   v.alpha_chosen = alpha.chosen;
   v.conditions = evaluate_conditions(constants, gains, v.alpha_enclosure);
+  v.alpha_range = alpha_range(constants);
   v.verdict = verdict_of(v.conditions);
   return v;
 }

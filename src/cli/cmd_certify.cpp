@@ -29,12 +29,9 @@ struct CertifyArgs {
   double sweep_max = 1;  // --sweep-domain searches s in (0, sweep_max]
 };
 
-nlohmann::json interval_json(const Interval& x) { return nlohmann::json::array({x.lower(), x.upper()}); }
-
-nlohmann::json result_json(Verdict verdict, double alpha, bool alpha_chosen, const std::vector<ConditionResult>& conditions,
-                           const ConstantsReport& report, const Gains& gains, const RobotModel& robot, const CertifyArgs& a) {
+nlohmann::json result_json(const GainsVerdict& v, const Gains& gains, const RobotModel& robot, const CertifyArgs& a) {
   nlohmann::json j;
-  j["verdict"] = to_string(verdict);
+  j["verdict"] = to_string(v.verdict);
   j["tool_version"] = kVersion;
   j["model"] = robot.name;
   j["model_file"] = robot.model_file.string();
@@ -43,15 +40,12 @@ nlohmann::json result_json(Verdict verdict, double alpha, bool alpha_chosen, con
   j["inputs"]["sha256"][gains.file.string()] = sha256_of_file(gains.file);
   j["search"] = {{"relative_gap", a.search.gap}, {"time_limit_seconds", a.search.time_limit}, {"max_boxes", a.search.max_boxes}};
   j["assumptions"] = report::certification_assumptions();
-  j["alpha"] = alpha;
-  j["alpha_chosen_by_fbverify"] = alpha_chosen;
-  // The range (50) itself, so that a CI gate can place another alpha without parsing advice text:
-  // the enclosures of both ends and, when it certainly exists, the proven open interval between them.
-  const AlphaRange range = alpha_range(condition_constants(report));
-  j["alpha_range"] = {{"exists", range.exists}, {"lower_end", interval_json(range.lower)}, {"upper_end", interval_json(range.upper)}};
-  j["alpha_range"]["proven"] = range.exists ? nlohmann::json::array({range.lower.upper(), range.upper.lower()}) : nlohmann::json();
+  j["alpha"] = v.alpha;
+  j["alpha_chosen_by_fbverify"] = v.alpha_chosen;
+  // The range (50) itself, so that a CI gate can place another alpha without parsing advice text.
+  j["alpha_range"] = alpha_range_json(v.alpha_range);
   j["conditions"] = nlohmann::json::array();
-  for (const auto& r : conditions) {
+  for (const auto& r : v.conditions) {
     nlohmann::json c;
     c["id"] = r.id;
     c["statement"] = r.statement;
@@ -65,8 +59,9 @@ nlohmann::json result_json(Verdict verdict, double alpha, bool alpha_chosen, con
     c["uses"] = r.uses;
     j["conditions"].push_back(c);
   }
-  j["constants"] = constants_to_json(report)["constants"];
-  j["domain"] = constants_to_json(report)["domain"];
+  nlohmann::json constants = constants_to_json(v.report);
+  j["constants"] = std::move(constants["constants"]);
+  j["domain"] = std::move(constants["domain"]);
   j["lint"] = nlohmann::json::array();
   for (const auto& l : gains.lint)
     j["lint"].push_back({{"file", l.file}, {"line", l.line}, {"message", l.message},
@@ -166,7 +161,7 @@ int certify(const CertifyArgs& a) {
     throw InputError({model_path.string()}, "the model has no passive coordinates: conditions (48)-(50) need a suspension");
   if (a.max_payload || a.sweep_domain) return sweep(robot, gains, a);
   const GainsVerdict o = certify_gains(robot, gains, options_of(a));
-  const nlohmann::json j = result_json(o.verdict, o.alpha, o.alpha_chosen, o.conditions, o.report, gains, robot, a);
+  const nlohmann::json j = result_json(o, gains, robot, a);
   if (!a.json_out.empty()) std::ofstream(a.json_out) << j.dump(2) << "\n";
   for (const auto& file : {a.report, a.junit})
     if (!file.empty()) report::write_report(file, report::result_from_json(j, "the result"));

@@ -57,7 +57,7 @@ nlohmann::json to_json(const S& x) {
   if constexpr (std::is_same_v<S, double>)
     return x;
   else
-    return nlohmann::json::array({x.lower(), x.upper()});
+    return interval_json(x);
 }
 
 template <class S>

@@ -31,7 +31,6 @@ constexpr const char* kAlphaRule =
 constexpr const char* kKiRule = "k_I = alpha (alpha^2 lambda_max(H) + k_g): the integral term k_I/alpha takes as much "
                                 "of K_P's bound as the proportional part";
 
-nlohmann::json interval_json(const Interval& x) { return nlohmann::json::array({x.lower(), x.upper()}); }
 
 const char* to_string(AlphaRangeStatus s) {
   switch (s) {
@@ -44,11 +43,8 @@ const char* to_string(AlphaRangeStatus s) {
 
 nlohmann::json tuning_json(const Tuning& t, const ConstantsReport& report) {
   nlohmann::json j;
-  j["alpha_range"] = {{"status", to_string(t.status)},
-                      {"lower", interval_json(t.range.lower)},
-                      {"upper", interval_json(t.range.upper)},
-                      {"K_minus_k", interval_json(t.range.stiffness_room)},
-                      {"c2_minus_4b", interval_json(t.range.discriminant)}};
+  j["alpha_range"] = alpha_range_json(t.range);
+  j["alpha_range"]["status"] = to_string(t.status);
   if (!t.why.empty()) j["alpha_range"]["why"] = t.why;
   if (t.status == AlphaRangeStatus::kProven) {
     j["alpha"] = {{"value", t.alpha.text}, {"chosen_by_fbverify", t.alpha_chosen}};

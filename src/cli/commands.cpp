@@ -70,6 +70,16 @@ ConstantsOptions constants_options(const SearchArgs& a, bool json) {
   return o;
 }
 
+nlohmann::json interval_json(const Interval& x) { return nlohmann::json::array({x.lower(), x.upper()}); }
+
+nlohmann::json alpha_range_json(const AlphaRange& range) {
+  return {{"lower", interval_json(range.lower)},
+          {"upper", interval_json(range.upper)},
+          {"K_minus_k", interval_json(range.stiffness_room)},
+          {"c2_minus_4b", interval_json(range.discriminant)},
+          {"proven", range.exists ? nlohmann::json::array({range.lower.upper(), range.upper.lower()}) : nlohmann::json()}};
+}
+
 GainsOnModel load_gains_on_model(const std::string& gains_file, const std::string& model_file,
                                  const ConstantsOptions& options) {
   const std::filesystem::path model_path = model_of_gains(gains_file, model_file);

@@ -4,7 +4,9 @@
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <functional>
+#include <nlohmann/json.hpp>
 
+#include "fbv/certify/conditions.hpp"
 #include "fbv/certify/gains.hpp"
 #include "fbv/constants/constants.hpp"
 
@@ -45,6 +47,13 @@ struct GainsOnModel {
 };
 GainsOnModel load_gains_on_model(const std::string& gains_file, const std::string& model_file,
                                  const ConstantsOptions& options);
+
+// [lower, upper], the JSON form of every enclosure fbverify prints.
+nlohmann::json interval_json(const Interval& x);
+// The range (50), as `certify --json` and `tune --json` give it: the enclosures of its ends
+// (`lower`, `upper`), of K - k and c^2 - 4b, and the open interval proven to lie inside it
+// (`proven`, null when the range is not certainly non-empty).
+nlohmann::json alpha_range_json(const AlphaRange& range);
 
 // The model a gains file is for: `model_option` (--model) if given, else the file's `model:`.
 std::filesystem::path model_of_gains(const std::string& gains_file, const std::string& model_option);

@@ -34,8 +34,8 @@ TEST(TuneCli, SuggestedGainsFileCertifiesWithTheSameBudget) {
   const test::Run as_json = run_fbverify(dir, "--certify " + quoted(gains) + kBudget + " --json");
   ASSERT_EQ(as_json.exit_code, exit_code::kSuccess) << as_json.out << as_json.err;
   const nlohmann::json j = nlohmann::json::parse(as_json.out);
-  ASSERT_TRUE(j.at("alpha_range").at("exists").get<bool>()) << as_json.out;
   const auto proven = j.at("alpha_range").at("proven");
+  ASSERT_TRUE(proven.is_array()) << as_json.out;
   EXPECT_LT(proven.at(0).get<double>(), j.at("alpha").get<double>());
   EXPECT_LT(j.at("alpha").get<double>(), proven.at(1).get<double>());
   for (const char* file : {"tune-kd.svg", "tune-kp.svg", "tune-kd.csv", "tune-kp.csv"})

@@ -21,6 +21,7 @@ struct GainsVerdict {
   Interval alpha_enclosure;
   std::vector<ConditionResult> conditions;
   Verdict verdict = Verdict::kInconclusive;
+  AlphaRange alpha_range;  // (50) for the certified constants
 };
 GainsVerdict certify_gains(const RobotModel& robot, const Gains& gains, const ConstantsOptions& options);
 
