@@ -123,8 +123,7 @@ S ell(const RegionConstants& c, const NormsOf<S>& n) {
   if (!f) return anything<S>();
   const S a = alpha_of<S>(c), kg(c.k_g), lam(c.lambda_max_H), kk = S(c.k_K) * S(c.k_x);
   const S xt = norm2(n.xp, n.xa), vsq = sq(n.vp) + sq(n.va);
-  const S cross = kk + S(c.skew_K) + a * S(c.skew_B);
-  return passive_block(a * (S(f->K_s) - kg - kk), S(f->B_s) - a * lam, cross, n.xp, n.vp) -
+  return passive_block(a * (S(f->K_s) - kg - kk), S(f->B_s) - a * lam, c.coupling(a), n.xp, n.vp) -
          a * (S(c.lambda_min_KPI) - kg) * sq(n.xa) - (S(c.lambda_min_KD) - a * lam) * sq(n.va) +
          a * S(c.k_C) * xt * vsq + S(0.5) * (S(c.k_K) + a * S(c.k_B)) * sq(n.xp) * n.vp;
 }
@@ -145,10 +144,10 @@ OriginBall origin_ball(const RegionConstants& c) {
   OriginBall best;
   const Interval a = c.alpha, lam(c.lambda_max_H), kg(c.k_g), kk = Interval(c.k_K) * Interval(c.k_x);
   const Interval kappa = a * Interval(c.k_C) + Interval(0.5) * (Interval(c.k_K) + a * Interval(c.k_B));
+  const Interval cross = c.coupling(a);
   for (const auto& f : c.floors) {
     const Interval p11 = a * (Interval(f.K_s) - kg - kk), p22 = Interval(f.B_s) - a * lam;
     const Interval half_sum = (p11 + p22) / Interval(2.0), half_diff = (p11 - p22) / Interval(2.0);
-    const Interval cross = kk + Interval(c.skew_K) + a * Interval(c.skew_B);
     const Interval lambda_p = half_sum - sqrt(sqr(half_diff) + sqr(cross / Interval(2.0)));
     const Interval mu = min(min(lambda_p, a * (Interval(c.lambda_min_KPI) - kg)), Interval(c.lambda_min_KD) - a * lam);
     if (!(mu.lower() > 0)) continue;
