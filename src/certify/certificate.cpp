@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "fbv/io/input_error.hpp"
+#include "fbv/io/input_file.hpp"
 #include "fbv/version.hpp"
 
 namespace fbv {
@@ -45,12 +46,10 @@ std::string relative_to(const std::filesystem::path& file, const std::filesystem
 }  // namespace
 
 std::string sha256_of_file(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError({file.string()}, "cannot read this file to hash it");
+  const std::string bytes = read_input_file(file, kMaxModelFileBytes, "input file");
   EVP_MD_CTX* ctx = EVP_MD_CTX_new();
   EVP_DigestInit_ex(ctx, EVP_sha256(), nullptr);
-  char buffer[1 << 16];
-  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) EVP_DigestUpdate(ctx, buffer, static_cast<std::size_t>(in.gcount()));
+  EVP_DigestUpdate(ctx, bytes.data(), bytes.size());
   unsigned char digest[EVP_MAX_MD_SIZE];
   unsigned int length = 0;
   EVP_DigestFinal_ex(ctx, digest, &length);

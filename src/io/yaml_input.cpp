@@ -4,6 +4,7 @@
 #include <fstream>
 #include <string_view>
 
+#include "fbv/io/input_file.hpp"
 #include "fbv/model/expression.hpp"
 
 namespace fbv {
@@ -20,10 +21,9 @@ bool spells_non_finite(std::string_view text) {
 }  // namespace
 
 YamlInput::YamlInput(const std::filesystem::path& file) : file_(file) {
-  std::ifstream probe(file);
-  if (!probe) throw InputError({file.string()}, "cannot read this file: check the path");
+  const std::string text = read_input_file(file, kMaxModelFileBytes, "YAML file");
   try {
-    root_ = YAML::LoadFile(file.string());
+    root_ = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError({file.string(), e.mark.line + 1, e.mark.column + 1},
                      "malformed YAML: " + e.msg + ": fix the syntax at this position");

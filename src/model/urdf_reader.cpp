@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "fbv/io/input_error.hpp"
+#include "fbv/io/input_file.hpp"
 
 namespace fbv {
 namespace {
@@ -128,11 +129,7 @@ Inertia<Interval> inertia_of(const XmlContext& ctx, const TiXmlElement* link, co
 }
 
 std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError({file.string()}, "cannot read the URDF file: check the path (relative paths are relative to the model file)");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return read_input_file(file, kMaxModelFileBytes, "URDF file (relative paths are relative to the model file)");
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include "fbv/bnb/maximize.hpp"
 #include "fbv/core/interval.hpp"
 #include "fbv/io/input_error.hpp"
+#include "fbv/io/input_file.hpp"
 #include "fbv/report/report.hpp"
 
 namespace fbv::report {
@@ -106,11 +107,8 @@ Result result_from_json(const nlohmann::json& j, const std::string& source) {
 }
 
 Result read_result(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError({file.string()}, "cannot read this file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  const nlohmann::json j = nlohmann::json::parse(text.str(), nullptr, false);
+  const std::string text = read_input_file(file, kMaxCertificateFileBytes, "result file");
+  const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
   if (j.is_discarded()) throw InputError({file.string()}, "malformed JSON: expected the output of `fbverify --certify --json`");
   return result_from_json(j, file.string());
 }

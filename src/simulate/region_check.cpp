@@ -11,6 +11,7 @@
 #include "fbv/dynamics/potential_energy.hpp"
 #include "fbv/dynamics/robot_quantities.hpp"
 #include "fbv/io/input_error.hpp"
+#include "fbv/io/input_file.hpp"
 #include "fbv/simulate/experiment.hpp"
 
 namespace fbv {
@@ -107,10 +108,9 @@ SamplingRegion sampling_region(const RegionResult& region, double level) {
 }
 
 RegionResult region_from_json(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError({file.string()}, "cannot read the region file: give the region.json of `fbverify region --out`");
+  const std::string text = read_input_file(file, kMaxModelFileBytes, "region file (the region.json of `fbverify region --out`)");
   try {
-    const nlohmann::json j = nlohmann::json::parse(in);
+    const nlohmann::json j = nlohmann::json::parse(text);
     RegionResult r;
     r.model = j.at("model").get<std::string>();
     r.gains = j.at("gains").get<std::string>();
