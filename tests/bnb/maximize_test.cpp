@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "fbv/bnb/function_objective.hpp"
 
@@ -51,6 +52,29 @@ TEST(BranchAndBound, MinimizeIsNegatedMaximize) {
   EXPECT_GE(r.upper, truth);
   EXPECT_TRUE(r.cover.minimizing);
   EXPECT_LE(relative_gap(r.lower, r.upper), 1e-3);
+}
+
+// An objective whose bound is infinite on wide boxes (a pole enclosed as the whole line): the
+// search must go on, not stop at the root with gap 0 (inf/inf was NaN, clamped to 0).
+class InfiniteOnWideBoxes : public Objective {
+ public:
+  int dimension() const override { return 1; }
+  Evaluation evaluate(const Box& b) const override {
+    Evaluation e;
+    e.value = b[0].width() > 0.25 ? Interval(-kInfinity, kInfinity) : b[0] * 0.0 + Interval(1.0);
+    return e;
+  }
+  double estimate(std::span<const double>) const override { return 1.0; }
+  static constexpr double kInfinity = std::numeric_limits<double>::infinity();
+};
+
+TEST(BranchAndBound, AnInfiniteEndIsNeverAReachedGap) {
+  EXPECT_EQ(relative_gap(1.0, std::numeric_limits<double>::infinity()), std::numeric_limits<double>::infinity());
+  EXPECT_EQ(relative_gap(-std::numeric_limits<double>::infinity(), 1.0), std::numeric_limits<double>::infinity());
+  const Result r = maximize(InfiniteOnWideBoxes(), Box{Interval(0.0, 1.0)}, Options{});
+  EXPECT_GT(r.boxes, 1u);
+  EXPECT_EQ(r.upper, 1.0);
+  EXPECT_EQ(r.status, Status::kGapReached);
 }
 
 TEST(BranchAndBound, BudgetExhaustedStillEncloses) {

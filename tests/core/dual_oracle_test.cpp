@@ -68,68 +68,72 @@ double constant(Gen& g) {
   return g.chance(0.5) ? v[g.integer(0, 7)] : g.uniform(-3.0, 3.0);
 }
 
-int grow(Expr& e, Gen& g, int depth);
+int grow(Expr& e, Gen& g, int depth, bool always_safe = false);
 
 // arg^2 + c or |arg| + c with c > 0: keeps log, sqrt, division and negative powers defined.
-int positive(Expr& e, Gen& g, int depth) {
-  const int t = grow(e, g, depth);
+int positive(Expr& e, Gen& g, int depth, bool always_safe) {
+  const int t = grow(e, g, depth, always_safe);
   const int s = e.add({g.chance(0.5) ? Op::kSqr : Op::kAbs, t});
   return e.add({Op::kAddC, s, -1, 0, g.uniform(0.25, 2.0)});
 }
 
-int grow(Expr& e, Gen& g, int depth) {
+// always_safe: every log, sqrt, division, negative power and tan argument is kept in its domain
+// over the whole box, so the function is smooth there except at the kinks of abs, min and max.
+int grow(Expr& e, Gen& g, int depth, bool always_safe) {
   if (depth == 0 || g.chance(0.2)) {
     if (g.chance(0.8)) return e.add({Op::kVar, -1, -1, g.integer(0, kVars - 1)});
     return e.add({Op::kConst, -1, -1, 0, constant(g)});
   }
-  const bool safe = g.chance(0.7);
+  const bool safe = always_safe || g.chance(0.7);
+  const auto sub = [&] { return grow(e, g, depth - 1, always_safe); };
+  const auto pos = [&] { return positive(e, g, depth - 1, always_safe); };
   switch (g.integer(0, 21)) {
     case 0:
-    case 1: return e.add({Op::kAdd, grow(e, g, depth - 1), grow(e, g, depth - 1)});
-    case 2: return e.add({Op::kSub, grow(e, g, depth - 1), grow(e, g, depth - 1)});
+    case 1: return e.add({Op::kAdd, sub(), sub()});
+    case 2: return e.add({Op::kSub, sub(), sub()});
     case 3:
-    case 4: return e.add({Op::kMul, grow(e, g, depth - 1), grow(e, g, depth - 1)});
+    case 4: return e.add({Op::kMul, sub(), sub()});
     case 5: {
-      const int a = grow(e, g, depth - 1);
-      return e.add({Op::kDiv, a, safe ? positive(e, g, depth - 1) : grow(e, g, depth - 1)});
+      const int a = sub();
+      return e.add({Op::kDiv, a, safe ? pos() : sub()});
     }
-    case 6: return e.add({Op::kNeg, grow(e, g, depth - 1)});
+    case 6: return e.add({Op::kNeg, sub()});
     case 7: {
       static constexpr Op mixed[] = {Op::kAddC, Op::kMulC, Op::kDivC, Op::kCSub, Op::kCDiv};
       const Op op = mixed[g.integer(0, 4)];
-      const int a = op == Op::kCDiv && safe ? positive(e, g, depth - 1) : grow(e, g, depth - 1);
+      const int a = op == Op::kCDiv && safe ? pos() : sub();
       double c = constant(g);
       if (op == Op::kDivC && c == 0.0) c = 2.0;
       return e.add({op, a, -1, 0, c});
     }
-    case 8: return e.add({Op::kSqr, grow(e, g, depth - 1)});
+    case 8: return e.add({Op::kSqr, sub()});
     case 9: {
       static constexpr int exps[] = {-3, -2, -1, 0, 1, 2, 3, 4, 5};
       const int n = exps[g.integer(0, 8)];
-      const int a = n < 0 && safe ? positive(e, g, depth - 1) : grow(e, g, depth - 1);
+      const int a = n < 0 && safe ? pos() : sub();
       return e.add({Op::kPow, a, -1, n});
     }
-    case 10: return e.add({Op::kSqrt, safe ? positive(e, g, depth - 1) : grow(e, g, depth - 1)});
-    case 11: return e.add({Op::kExp, grow(e, g, depth - 1)});
-    case 12: return e.add({Op::kLog, safe ? positive(e, g, depth - 1) : grow(e, g, depth - 1)});
-    case 13: return e.add({Op::kSin, grow(e, g, depth - 1)});
-    case 14: return e.add({Op::kCos, grow(e, g, depth - 1)});
+    case 10: return e.add({Op::kSqrt, safe ? pos() : sub()});
+    case 11: return e.add({Op::kExp, sub()});
+    case 12: return e.add({Op::kLog, safe ? pos() : sub()});
+    case 13: return e.add({Op::kSin, sub()});
+    case 14: return e.add({Op::kCos, sub()});
     case 15: {  // tan(0.3 sin(.)) stays away from poles
-      int a = grow(e, g, depth - 1);
+      int a = sub();
       if (safe) a = e.add({Op::kMulC, e.add({Op::kSin, a}), -1, 0, 0.3});
       return e.add({Op::kTan, a});
     }
     case 16:
-    case 17: return e.add({Op::kAbs, grow(e, g, depth - 1)});
+    case 17: return e.add({Op::kAbs, sub()});
     case 18:
-    case 19: return e.add({Op::kMin, grow(e, g, depth - 1), grow(e, g, depth - 1)});
-    default: return e.add({Op::kMax, grow(e, g, depth - 1), grow(e, g, depth - 1)});
+    case 19: return e.add({Op::kMin, sub(), sub()});
+    default: return e.add({Op::kMax, sub(), sub()});
   }
 }
 
-Expr random_expr(Gen& g) {
+Expr random_expr(Gen& g, bool always_safe = false) {
   Expr e;
-  grow(e, g, g.integer(1, 4));
+  grow(e, g, g.integer(1, 4), always_safe);
   return e;
 }
 
@@ -536,12 +540,125 @@ void check_duals(Gen& g, std::size_t n, Stats& s) {
   }
 }
 
+// ---- nested duals: second derivatives ------------------------------------------------------
+// Dual<Dual<Interval, 3>, 3> seeded on the same variables twice (as k_K, k_B and the
+// second-order forms use it) encloses, over a box, f, its gradient (from each seed) and its
+// Hessian. The first two are checked against MPFI at sampled points; the Hessian by the mean
+// value theorem: for p, q in the box differing in coordinate l only, (d_k f(q) - d_k f(p)) /
+// (q_l - p_l) is d2f/dx_k dx_l at a point of the segment, so it must lie in the enclosure.
+// Expressions are generated always-safe (smooth but at the kinks of abs, min, max), so a
+// segment that crosses a kink is exactly where the enclosure must be unbounded.
+
+using DD = fbv::Dual<D3, kVars>;
+
+struct NestedResult {
+  Interval value;
+  std::array<Interval, kVars> inner, outer;
+  std::array<std::array<Interval, kVars>, kVars> second;  // [k][l]: d/dx_k (outer) of d/dx_l (inner)
+};
+
+NestedResult nested_on(const Expr& e, const std::array<Interval, kVars>& box) {
+  std::array<DD, kVars> x;
+  for (int i = 0; i < kVars; ++i) x[i] = DD::variable(D3::variable(box[i], i), i);
+  const DD f = evaluate(e, x);
+  NestedResult r;
+  r.value = settle(f.value().value());
+  for (int i = 0; i < kVars; ++i) {
+    r.inner[i] = settle(f.value().gradient()[i]);
+    r.outer[i] = settle(f.gradient()[i].value());
+    for (int l = 0; l < kVars; ++l) r.second[i][l] = settle(f.gradient()[i].gradient()[l]);
+  }
+  return r;
+}
+
+void check_nested_duals(Gen& g, std::size_t n, Stats& s) {
+  Reference fast_p(kFastPrec), fast_q(kFastPrec), slow_p(kSlowPrec), slow_q(kSlowPrec);
+  Range quotient(kSlowPrec), step(kSlowPrec);
+  std::size_t done = 0;
+  while (done < n) {
+    Expr e;
+    std::array<Interval, kVars> box;
+    nearest([&] {
+      e = random_expr(g, true);
+      for (auto& b : box) b = coordinate(g);
+    });
+    const NestedResult r = nested_on(e, box);
+    s.result(r.value);
+    const int points = static_cast<int>(std::min<std::size_t>(kPointsPerBox / 5, n - done));
+    for (int k = 0; k < points; ++k) {
+      ++s.cases;
+      nearest([&] {
+        std::array<double, kVars> p, q;
+        for (int i = 0; i < kVars; ++i) p[i] = g.interior(box[i]);
+        const int l = g.integer(0, kVars - 1);
+        q = p;
+        // A step of at least 2^-30 of the side, so that the 320-bit quotient stays sharp.
+        const double lo = box[l].lower(), hi = box[l].upper(), u = g.unit();
+        q[l] = std::clamp(lo * (1 - u) + hi * u, lo, hi);
+        if (!(std::fabs(q[l] - p[l]) >= 0x1p-30 * (hi - lo)) || !fast_p.evaluate(e, p) || fast_p.kinked()) return;
+        // First order, both seeds (the slow reference re-decides what is not clearly inside).
+        const BoxResult inner{r.value, r.inner}, outer{r.value, r.outer};
+        for (const BoxResult* b : {&inner, &outer}) {
+          ++s.checks;
+          if (!contained(fast_p, *b, true) && !(slow_p.evaluate(e, p) && contained(slow_p, *b, true)))
+            s.violation("nested dual f = " + e.text() + " at (" + hex(p[0]) + ", " + hex(p[1]) + ", " + hex(p[2]) +
+                        ")" + describe(slow_p, *b));
+        }
+        if (!fast_q.evaluate(e, q) || fast_q.kinked()) return;
+        // Second order: the mean-value quotient along l, at 320 bits.
+        if (!slow_p.evaluate(e, p) || !slow_q.evaluate(e, q)) return;
+        mpfi_set_d(step, q[l]);
+        mpfi_sub_d(step, step, p[l]);
+        for (int kk = 0; kk < kVars; ++kk) {
+          ++s.checks;
+          mpfi_sub(quotient, slow_q.root().d[kk], slow_p.root().d[kk]);
+          mpfi_div(quotient, quotient, step);
+          // The quotient of two enclosures is itself an enclosure a few 2^-300 wide, so only a
+          // quotient certainly outside is a violation (an exact zero Hessian entry would
+          // otherwise be a false alarm).
+          if (mpfr_cmp_d(quotient.hi(), r.second[kk][l].lower()) < 0 || mpfr_cmp_d(quotient.lo(), r.second[kk][l].upper()) > 0)
+            s.violation("nested dual d2f/dx" + std::to_string(kk) + "dx" + std::to_string(l) + ", f = " + e.text() +
+                        " on " + hex(box[0]) + " x " + hex(box[1]) + " x " + hex(box[2]) + ": enclosure " +
+                        hex(r.second[kk][l]) + ", mean-value quotient " + hex(quotient));
+        }
+      });
+    }
+    done += points;
+  }
+}
+
 }  // namespace
 
-std::vector<NamedCheck> dual_checks() { return {{"dual", check_duals}}; }
+std::vector<NamedCheck> dual_checks() { return {{"dual", check_duals}, {"nested dual", check_nested_duals}}; }
 
 TEST(IntervalDualOracle, RandomCompoundFunctions) {
   expect_clean("dual gradients", run_chunks(0x4001, kPoints, check_duals, 10000), kPoints);
+}
+
+TEST(IntervalDualOracle, NestedDualsEncloseSecondDerivatives) {
+  constexpr std::size_t kNestedPoints = 200'000;
+  expect_clean("nested dual second derivatives", run_chunks(0x4002, kNestedPoints, check_nested_duals, 5000), kNestedPoints);
+}
+
+// The reported unsoundness: on Dual<Dual<Interval>> abs, min and max picked a branch whenever
+// the value was *possibly* negative (or smaller), so d|x|/dx over [-1, 2] came out as -1.
+TEST(IntervalDualOracle, NestedKinksTakeTheHullAndAnUnboundedSecondDerivative) {
+  fbv::RoundingScope scope;
+  const DD x = DD::variable(D3::variable(Interval(-1.0, 2.0), 0), 0);
+  const DD a = fbv::abs(x);
+  EXPECT_TRUE(a.value().gradient()[0].contains(Interval(-1.0, 1.0)));
+  EXPECT_TRUE(a.gradient()[0].value().contains(Interval(-1.0, 1.0)));
+  EXPECT_EQ(a.gradient()[0].gradient()[0], Interval::entire());
+  const DD y = DD::variable(D3::variable(Interval(0.5, 3.0), 1), 1);
+  const DD m = fbv::max(x, y);
+  EXPECT_TRUE(m.gradient()[0].value().contains(Interval(0.0, 1.0)));
+  EXPECT_TRUE(m.gradient()[1].value().contains(Interval(0.0, 1.0)));
+  EXPECT_EQ(m.gradient()[0].gradient()[1], Interval::entire());
+  // Certain order: the branch itself, derivatives exact.
+  const DD w = DD::variable(D3::variable(Interval(5.0, 6.0), 2), 2);
+  EXPECT_EQ(fbv::min(y, w).gradient()[1].value(), Interval(1.0));
+  EXPECT_EQ(fbv::min(y, w).gradient()[1].gradient()[1], Interval(0.0));
+  EXPECT_EQ(fbv::abs(y).gradient()[1].value(), Interval(1.0));
 }
 
 // abs over a box straddling 0: the gradient must contain Clarke's [-1, 1] (and so -1 and 1,

@@ -65,18 +65,6 @@ typename Dual<T, N>::Gradient combine(const T& a, const typename Dual<T, N>::Gra
   return da * a + db * b;
 }
 
-template <class T, int N>
-typename Dual<T, N>::Gradient hull(const typename Dual<T, N>::Gradient& a,
-                                   const typename Dual<T, N>::Gradient& b) {
-  const auto n = std::max(a.size(), b.size());
-  typename Dual<T, N>::Gradient r(n);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const T ai = a.size() ? a[i] : T(0.0), bi = b.size() ? b[i] : T(0.0);
-    r[i] = fbv::hull(ai, bi);
-  }
-  return r;
-}
-
 // Chain rule for a unary function: value f, derivative df at the argument.
 template <class T, int N>
 Dual<T, N> chain(const Dual<T, N>& x, const T& f, const T& df) {
@@ -200,14 +188,80 @@ Dual<T, N> tan(const Dual<T, N>& x) {
   return detail::chain(x, t, T(1.0) + sqr(t));
 }
 
-// |x|: on a box where x changes sign the derivative is enclosed by [-1, 1] * dx.
+namespace detail {
+
+// Kinks are decided on the innermost value of a possibly nested dual (Dual<Dual<Interval>>
+// computes second derivatives): the branch is taken only where the comparison is certain over
+// the whole box, on every level at once.
+template <class T>
+struct Innermost {
+  using Type = T;
+};
+template <class T, int N>
+struct Innermost<Dual<T, N>> {
+  using Type = typename Innermost<T>::Type;
+};
+template <class T>
+inline constexpr bool kOverIntervals = std::is_same_v<typename Innermost<T>::Type, Interval>;
+
+inline const Interval& innermost(const Interval& x) { return x; }
+template <class T, int N>
+const Interval& innermost(const Dual<T, N>& x) {
+  return innermost(x.value());
+}
+
+// A T whose every derivative is unbounded, shaped like `like` (an empty gradient stays empty:
+// the quantity does not depend on those variables, so neither does anything derived from it).
+inline Interval unbounded_like(const Interval&) { return Interval::entire(); }
+template <class T, int N>
+Dual<T, N> unbounded_like(const Dual<T, N>& like) {
+  typename Dual<T, N>::Gradient d = like.gradient();
+  for (Eigen::Index i = 0; i < d.size(); ++i) d[i] = unbounded_like(d[i]);
+  return Dual<T, N>(unbounded_like(like.value()), std::move(d));
+}
+
+// The derivative of |.| over a value v that may change sign: [-1, 1], and for a nested dual an
+// unbounded derivative of that (|.|'' is a Dirac mass at the kink, so no finite enclosure of a
+// second derivative holds across it).
+inline Interval kink_slope(const Interval&) { return Interval(-1.0, 1.0); }
+template <class T, int N>
+Dual<T, N> kink_slope(const Dual<T, N>& v) {
+  typename Dual<T, N>::Gradient d = v.gradient();
+  for (Eigen::Index i = 0; i < d.size(); ++i) d[i] = unbounded_like(d[i]);
+  return Dual<T, N>(kink_slope(v.value()), std::move(d));
+}
+
+// Where min/max may switch branches inside the box: the hull of both derivatives (Clarke's
+// gradient), and for a nested dual unbounded derivatives of that (the derivative jumps).
+inline Interval switch_hull(const Interval& a, const Interval& b) { return fbv::hull(a, b); }
+template <class T, int N>
+Dual<T, N> switch_hull(const Dual<T, N>& a, const Dual<T, N>& b) {
+  const Dual<T, N>& shape = a.gradient().size() >= b.gradient().size() ? a : b;
+  typename Dual<T, N>::Gradient d = shape.gradient();
+  for (Eigen::Index i = 0; i < d.size(); ++i) d[i] = unbounded_like(d[i]);
+  return Dual<T, N>(switch_hull(a.value(), b.value()), std::move(d));
+}
+
+template <class T, int N>
+typename Dual<T, N>::Gradient switch_hull_gradient(const typename Dual<T, N>::Gradient& a,
+                                                   const typename Dual<T, N>::Gradient& b) {
+  const auto n = std::max(a.size(), b.size());
+  typename Dual<T, N>::Gradient r(n);
+  for (Eigen::Index i = 0; i < n; ++i) r[i] = switch_hull(a.size() ? a[i] : T(0.0), b.size() ? b[i] : T(0.0));
+  return r;
+}
+
+}  // namespace detail
+
+// |x|: where x may change sign on the box, the derivative is enclosed by [-1, 1] * dx (and the
+// second derivative is unbounded). Over doubles (point estimates, no rigour) a branch is picked.
 template <class T, int N>
 Dual<T, N> abs(const Dual<T, N>& x) {
-  if constexpr (std::is_same_v<T, Interval>) {
-    const Interval& v = x.value();
+  if constexpr (detail::kOverIntervals<T>) {
+    const Interval& v = detail::innermost(x);
     if (v.lower() >= 0.0 && v.upper() > 0.0) return x;
     if (v.upper() <= 0.0 && v.lower() < 0.0) return -x;
-    return detail::chain(x, abs(v), Interval(-1.0, 1.0));
+    return Dual<T, N>(abs(x.value()), x.gradient() * detail::kink_slope(x.value()));
   } else {
     return x.value() < T(0.0) ? -x : x;
   }
@@ -217,10 +271,10 @@ Dual<T, N> abs(const Dual<T, N>& x) {
 // both (an enclosure of Clarke's gradient, the convex hull of the active gradients).
 template <class T, int N>
 Dual<T, N> min(const Dual<T, N>& x, const Dual<T, N>& y) {
-  if constexpr (std::is_same_v<T, Interval>) {
-    if (certainly_le(x.value(), y.value())) return x;
-    if (certainly_le(y.value(), x.value())) return y;
-    return Dual<T, N>(min(x.value(), y.value()), detail::hull<T, N>(x.gradient(), y.gradient()));
+  if constexpr (detail::kOverIntervals<T>) {
+    if (certainly_le(detail::innermost(x), detail::innermost(y))) return x;
+    if (certainly_le(detail::innermost(y), detail::innermost(x))) return y;
+    return Dual<T, N>(min(x.value(), y.value()), detail::switch_hull_gradient<T, N>(x.gradient(), y.gradient()));
   } else {
     return y.value() < x.value() ? y : x;
   }
