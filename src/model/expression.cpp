@@ -108,6 +108,8 @@ struct Ast {
   std::int32_t index = 0;  // variable index, or integer exponent of kPower
   std::vector<std::unique_ptr<Ast>> args;
   std::vector<Combine> combine;  // per argument of a sum or product
+  std::vector<std::int32_t> combine_at;  // per argument: the text offset of its operator
+  std::int32_t at = -1;          // the text offset of the operator or function name
   Constant constant{};           // kConstant only
 
   bool is_constant() const { return op == Op::kConstant; }
@@ -182,8 +184,12 @@ std::int32_t emit(const Ast& a, const std::map<LeafKey, std::int32_t>& leaves, P
     case Op::kConstant:
       p.constants.push_back(a.constant);
       p.nodes.push_back({Op::kConstant, static_cast<std::int32_t>(p.constants.size() - 1), 0});
+      p.node_at.push_back(-1);
       break;
-    case Op::kVariable: p.nodes.push_back({Op::kVariable, a.index, 0}); break;
+    case Op::kVariable:
+      p.nodes.push_back({Op::kVariable, a.index, 0});
+      p.node_at.push_back(-1);
+      break;
     case Op::kSum:
     case Op::kProduct: {
       std::vector<Expression::Operand> operands;
@@ -199,18 +205,23 @@ std::int32_t emit(const Ast& a, const std::map<LeafKey, std::int32_t>& leaves, P
       }
       const auto first = static_cast<std::int32_t>(p.operands.size());
       p.operands.insert(p.operands.end(), operands.begin(), operands.end());
+      p.operand_at.insert(p.operand_at.end(), a.combine_at.begin(), a.combine_at.end());
       p.nodes.push_back({a.op, first, static_cast<std::int32_t>(operands.size())});
+      p.node_at.push_back(a.at);
       break;
     }
     default: {
       if (is_leaf_function(a)) {
         if (const auto it = leaves.find(leaf_key(a)); it != leaves.end()) {
           p.nodes.push_back({Op::kShared, it->second, 0});
+          p.node_at.push_back(a.at);
+          if (p.leaf_at[it->second] < 0) p.leaf_at[it->second] = a.at;
           break;
         }
       }
       const std::int32_t arg = emit(*a.args[0], leaves, p);
       p.nodes.push_back(Node{a.op, arg, a.index});
+      p.node_at.push_back(a.at);
     }
   }
   return static_cast<std::int32_t>(p.nodes.size() - 1);
@@ -242,7 +253,9 @@ class Parser {
       fail(t.begin, "unexpected " + describe(t) + " after a complete expression: insert an " +
                         "operator (" + kOperators + ") or remove it");
     Program p;
-    emit(*root, choose_leaves(*root, p), p);
+    const auto leaves = choose_leaves(*root, p);
+    p.leaf_at.assign(p.leaves.size(), -1);
+    emit(*root, leaves, p);
     p.uses_variable = uses_variable_;
     return p;
   }
@@ -543,6 +556,7 @@ class Parser {
 
   AstPtr make_unary(Op op, AstPtr arg, std::int32_t index, std::size_t at) {
     auto a = make_leaf(op, index);
+    a->at = static_cast<std::int32_t>(at);
     a->args.push_back(std::move(arg));
     return a->args[0]->is_constant() ? fold(*a, at) : std::move(a);
   }
@@ -564,9 +578,11 @@ class Parser {
     auto a = make_leaf(op, 0);
     a->args.push_back(std::move(args[0]));
     a->combine.push_back(combine[0]);
+    a->combine_at.push_back(static_cast<std::int32_t>(at[0]));
     for (; k < args.size(); ++k) {
       a->args.push_back(std::move(args[k]));
       a->combine.push_back(combine[k]);
+      a->combine_at.push_back(static_cast<std::int32_t>(at[k]));
     }
     return a;
   }
@@ -648,7 +664,127 @@ Expression Expression::parse(std::string_view text, const std::vector<std::strin
   Expression e;
   e.program_ = std::make_shared<const Program>(Parser(text, variables, parameters, where).run());
   e.text_ = text;
+  e.variable_names_ = variables;
   return e;
+}
+
+namespace {
+
+using DomainViolation = Expression::DomainViolation;
+
+// One partial operation's argument over a box: proven inside its domain, certainly outside it
+// somewhere (over the whole box, so at every point of it), or neither.
+enum class Inside { kYes, kNo, kUnknown };
+
+struct Finding {
+  Inside inside;
+  std::string what;
+  std::int32_t at;
+};
+
+Inside classify(bool proven_inside, bool certainly_outside) {
+  return proven_inside ? Inside::kYes : certainly_outside ? Inside::kNo : Inside::kUnknown;
+}
+
+// The first partial operation that is not proven inside its domain over the box x (an Interval
+// evaluation of every node in post-order), or nullopt.
+std::optional<Finding> first_outside(const Program& p, std::span<const Interval> x) {
+  const auto unary = [](Op op, const Interval& v, std::int32_t exponent) -> std::optional<std::pair<Inside, std::string>> {
+    switch (op) {
+      case Op::kSqrt:
+        return std::pair{classify(v.lower() >= 0.0, v.upper() < 0.0), "sqrt of an argument that may be negative"};
+      case Op::kLog:
+        return std::pair{classify(v.lower() > 0.0, v.upper() <= 0.0),
+                         "log (or a non-integer power x**y = exp(y*log(x))) of an argument that may be <= 0"};
+      case Op::kPower:
+        if (exponent >= 0) return std::nullopt;
+        return std::pair{classify(!v.contains_zero(), v == Interval(0.0)), "a negative power of a value that may be 0"};
+      case Op::kTan: {
+        const Interval t = tan(v);
+        return std::pair{classify(t.is_finite(), false), "tan of an argument that may reach a pole (pi/2 + k pi)"};
+      }
+      default: return std::nullopt;
+    }
+  };
+  std::vector<Interval> leaf_values(p.leaves.size());
+  for (std::size_t i = 0; i < p.leaves.size(); ++i) {
+    const Expression::Node& leaf = p.leaves[i];
+    const Interval& v = x[leaf.a];
+    if (leaf.op == Op::kSinCos) {
+      const SinCos sc = sincos(v);
+      leaf_values[i] = sc.sin;
+      leaf_values[++i] = sc.cos;
+      continue;
+    }
+    if (const auto f = unary(leaf.op, v, leaf.b); f && f->first != Inside::kYes) return Finding{f->first, f->second, p.leaf_at[i]};
+    leaf_values[i] = Program::apply(leaf.op, v, leaf.b);
+  }
+  std::vector<Interval> value(p.nodes.size());
+  for (std::size_t i = 0; i < p.nodes.size(); ++i) {
+    const Expression::Node& n = p.nodes[i];
+    switch (n.op) {
+      case Op::kConstant: value[i] = p.constants[n.a].enclosure; break;
+      case Op::kVariable: value[i] = x[n.a]; break;
+      case Op::kShared: value[i] = leaf_values[n.a]; break;
+      case Op::kSum:
+      case Op::kProduct: {
+        Interval acc;
+        for (std::int32_t k = 0; k < n.b; ++k) {
+          const Expression::Operand& o = p.operands[n.a + k];
+          const Interval& v = o.constant ? p.constants[o.index].enclosure : value[o.index];
+          if (o.combine == Combine::kDivide && v.contains_zero())
+            return Finding{v == Interval(0.0) ? Inside::kNo : Inside::kUnknown, "a division by a value that may be 0",
+                           p.operand_at[n.a + k]};
+          acc = k == 0 ? v : expression_detail::combine(o.combine, acc, v);
+        }
+        value[i] = acc;
+        break;
+      }
+      default: {
+        const Interval& v = value[n.a];
+        if (const auto f = unary(n.op, v, n.b); f && f->first != Inside::kYes) return Finding{f->first, f->second, p.node_at[i]};
+        value[i] = Program::apply(n.op, v, n.b);
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<Expression::DomainViolation> Expression::domain_violation(std::span<const Interval> box, int max_boxes) const {
+  if (!program_ || box.size() != program_->uses_variable.size()) throw_bad_variables(box.size());
+  const Program& p = *program_;
+  std::vector<std::vector<Interval>> stack{std::vector<Interval>(box.begin(), box.end())};
+  for (int boxes = 0; !stack.empty(); ++boxes) {
+    std::vector<Interval> b = std::move(stack.back());
+    stack.pop_back();
+    const auto f = first_outside(p, b);
+    if (!f) continue;
+    const auto report = [&](const Finding& g, bool certain) {
+      std::string where;
+      for (std::size_t i = 0; i < b.size(); ++i)
+        if (p.uses_variable[i]) where += (where.empty() ? "" : ", ") + variable_names_[i] + " in " + to_string(b[i]);
+      return DomainViolation{g.what + (certain ? " (for sure where " : " (not proven otherwise where ") +
+                                 (where.empty() ? std::string("the expression is evaluated") : where) + ")",
+                             g.at + 1, certain};
+    };
+    if (f->inside == Inside::kNo) return report(*f, true);
+    // Bisect the widest variable the expression uses; a box that cannot shrink stays unproven.
+    int widest = -1;
+    for (std::size_t i = 0; i < b.size(); ++i)
+      if (p.uses_variable[i] && b[i].lower() < b[i].midpoint() && b[i].midpoint() < b[i].upper() &&
+          (widest < 0 || b[i].width() > b[widest].width()))
+        widest = static_cast<int>(i);
+    if (widest < 0 || boxes >= max_boxes) return report(*f, false);
+    std::vector<Interval> right = b;
+    const double m = b[widest].midpoint();
+    b[widest] = Interval(b[widest].lower(), m);
+    right[widest] = Interval(m, right[widest].upper());
+    stack.push_back(std::move(right));
+    stack.push_back(std::move(b));
+  }
+  return std::nullopt;
 }
 
 bool Expression::depends_on(int variable) const {

@@ -407,13 +407,17 @@ class Loader {
       s.file = in_.file();
     }
     for (const auto& [k, v] : model_.parameters) parameters[k] = v;  // the model file overrides
-    s.stiffness = read_matrix(*source, source->require(matrices, "stiffness"), "stiffness", order, variables, parameters);
-    s.damping = read_matrix(*source, source->require(matrices, "damping"), "damping", order, variables, parameters);
+    s.stiffness = read_matrix(*source, source->require(matrices, "stiffness"), "stiffness", order, variables, parameters,
+                              s.stiffness_at_source);
+    s.damping = read_matrix(*source, source->require(matrices, "damping"), "damping", order, variables, parameters,
+                            s.damping_at_source);
+    check_suspension_domain(model_);
   }
 
   std::vector<Expression> read_matrix(YamlInput& src, const YAML::Node& rows, const std::string& what,
                                       const std::vector<int>& order, const std::vector<std::string>& variables,
-                                      const std::map<std::string, Interval>& parameters) {
+                                      const std::map<std::string, Interval>& parameters,
+                                      std::vector<SourceLocation>& where_of) {
     const int n = static_cast<int>(order.size());
     src.require_sequence(rows, what);
     if (static_cast<int>(rows.size()) != n)
@@ -430,6 +434,7 @@ class Loader {
         SourceLocation where = src.location(e);
         where.context = what + "[" + std::to_string(order[i]) + "][" + std::to_string(order[j]) + "]";
         out.push_back(Expression::parse(src.text(e), variables, parameters, where));
+        where_of.push_back(where);
       }
     return out;
   }
@@ -472,7 +477,29 @@ RobotModel with_passive_domain_scaled(const RobotModel& robot, double s) {
   RobotModel r = robot;
   RoundingScope rounding;
   for (int i = 0; i < r.n_passive; ++i) r.coordinates[i].range = r.coordinates[i].range * Interval(s);
+  check_suspension_domain(r);
   return r;
+}
+
+void check_suspension_domain(const RobotModel& robot) {
+  RoundingScope rounding;
+  std::vector<Interval> passive;
+  for (int i = 0; i < robot.n_passive; ++i) passive.push_back(robot.coordinates[i].range);
+  const Suspension& s = robot.suspension;
+  for (const auto* entries : {&s.stiffness, &s.damping}) {
+    const auto& where = entries == &s.stiffness ? s.stiffness_at_source : s.damping_at_source;
+    for (std::size_t k = 0; k < entries->size(); ++k) {
+      const auto v = (*entries)[k].domain_violation(passive);
+      if (!v) continue;
+      SourceLocation at = where[k];
+      at.column = v->column;
+      at.column_in_context = true;
+      throw InputError(at, "`" + (*entries)[k].text() + "`: at column " + std::to_string(v->column) + ", " + v->what +
+                               ": interval bounds would enclose only the part where it is defined, so no bound over "
+                               "the passive domain could be trusted; rewrite the entry so that it is defined on the "
+                               "whole domain, or narrow the passive ranges");
+    }
+  }
 }
 
 }  // namespace fbv

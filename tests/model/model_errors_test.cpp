@@ -162,6 +162,40 @@ TEST(ModelErrors, UnknownSymbolInSuspensionExpressionHasTheColumn) {
   EXPECT_EQ(e.where().context, "stiffness[1][1]") << e.what();
 }
 
+// Interval sqrt, log and division enclose only the defined part of their argument: an entry
+// that leaves its domain over the passive domain would give bounds that look certified (issue
+// repro: K22 ~ 2 - sqrt(q_R) on q_R in [-1.4, 1.4]). Refused at load, at the offending column.
+TEST(ModelErrors, SuspensionEntryOutsideItsDomainIsRefusedAtItsColumn) {
+  const std::pair<std::string_view, std::string_view> cases[] = {
+      {"k*(2 - sqrt(pitch))", "sqrt of an argument that may be negative (for sure where pitch in"},
+      {"k*(1 + log(pitch + 0.5))", "log (or a non-integer power"},
+      {"k*(1 + pitch**0.5)", "log (or a non-integer power"},
+      {"k*(1 + 1/pitch)", "a division by a value that may be 0"},
+      {"k*(1 + pitch**-2)", "a negative power of a value that may be 0"},
+      {"k*(1 + tan(4*pitch))", "tan of an argument that may reach a pole"},
+      {"k*(1 + 1/(pitch - pitch))", "a division by a value that may be 0"},
+  };
+  for (const auto& [entry, says] : cases) {
+    SCOPED_TRACE(entry);
+    expect_model_error("k*(1 + pitch^2)", entry, entry, says);
+  }
+  // The column is the operation's own, within the entry.
+  const ScratchDir dir;
+  const auto model = write_tiny_model(dir, replaced(std::string(kTinyModel), "k*(1 + pitch^2)", "k*(1 + 2/pitch)"));
+  EXPECT_EQ(load_error(model).where().column, 9);
+}
+
+// Proven inside by bisection where the whole-domain enclosure is not enough, and defined
+// entries with partial functions load.
+TEST(ModelErrors, SuspensionEntriesProvenInsideTheirDomainLoad) {
+  for (const char* entry : {"k*(1 + sqrt(pitch^2))", "k*(1 + log(2 + cos(pitch)))", "k/(2 + sin(pitch) - 0.9*sin(pitch))",
+                            "k*(1 + (pitch + 1)**0.5)", "k*(1 + tan(pitch))"}) {
+    SCOPED_TRACE(entry);
+    const ScratchDir dir;
+    EXPECT_NO_THROW(load_robot_model(write_tiny_model(dir, replaced(std::string(kTinyModel), "k*(1 + pitch^2)", entry))));
+  }
+}
+
 TEST(ModelErrors, SuspensionFileCoordinateNotMapped) {
   const ScratchDir dir;
   dir.write("suspension.yaml", R"yaml(coordinates: [height, pitch]

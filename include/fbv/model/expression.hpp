@@ -13,7 +13,8 @@
 // A power whose exponent is a constant integer (x**2, x**-1, x**(1+1)) is an integer power
 // (tight: even powers are nonnegative on every interval). Any other power is exp(y*log(x)),
 // which is only meaningful for x > 0: where x <= 0 the double result is NaN and the interval
-// result encloses only the part of the box where x > 0.
+// result encloses only the part of the box where x > 0 (as sqrt and log do), so callers must
+// prove the arguments inside their domains first (domain_violation; the model loader does).
 //
 // Subexpressions without variables are computed once at parse time, both as an Interval
 // enclosure and as a double; a constant that is not finite (1/0, log(-1)) is an input error.
@@ -22,6 +23,7 @@
 #include <array>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <memory>
 #include <span>
 #include <string>
@@ -53,6 +55,21 @@ class Expression {
   // Thread-safe: an Expression is immutable once parsed.
   template <class S>
   S evaluate(std::span<const S> variables) const;
+
+  // Where a partial operation may leave its domain for some variables in `box`: a square root
+  // of a possibly negative argument, a logarithm (also of a non-integer power x**y =
+  // exp(y log x)) of a possibly non-positive one, a division by or a negative power of a value
+  // that may be 0, a tangent that may reach a pole. Interval evaluation encloses only the
+  // defined part there, so a bound over the box would be unsound: the model loader refuses
+  // such entries. Proven by bisecting the box (up to `max_boxes` boxes) until every argument is
+  // certainly inside; nullopt when proven, else what could not be proven and the 1-based column
+  // of the operation in text(). Needs a RoundingScope.
+  struct DomainViolation {
+    std::string what;
+    int column = 0;
+    bool certain = false;  // outside the domain for sure somewhere, not merely not proven inside
+  };
+  std::optional<DomainViolation> domain_violation(std::span<const Interval> box, int max_boxes = 4096) const;
 
   // Whether the variable occurs in the text (also where it cancels, as in x**0 or 0*x).
   bool depends_on(int variable) const;
@@ -110,6 +127,9 @@ class Expression {
     std::vector<Constant> constants;
     std::vector<Node> leaves;         // a: the variable, b: the exponent of kPower
     std::vector<bool> uses_variable;  // one per variable name
+    // Diagnostics only: the text offset (0-based) of each node's operator or function name,
+    // of each operand's joining operator, and of each leaf's first occurrence; -1 for none.
+    std::vector<std::int32_t> node_at, operand_at, leaf_at;
 
     template <class S>
     static S apply(Op op, const S& v, int exponent);
@@ -125,6 +145,7 @@ class Expression {
   [[noreturn]] void throw_bad_variables(std::size_t given) const;
 
   std::string text_;
+  std::vector<std::string> variable_names_;  // for messages
   std::shared_ptr<const Program> program_;
 };
 

@@ -38,6 +38,7 @@ struct Suspension {
   std::vector<Expression> stiffness;  // row-major n x n
   std::vector<Expression> damping;    // row-major n x n
   std::filesystem::path file;          // where the entries came from (the model file if inline)
+  std::vector<SourceLocation> stiffness_at_source, damping_at_source;  // per entry, for messages
 
   template <class S>
   MatrixX<S> stiffness_at(std::span<const S> x_p) const {
@@ -97,5 +98,10 @@ RobotModel with_payload(const RobotModel& robot, const Payload& payload);
 RobotModel at_payload(const RobotModel& robot, const PayloadPoint& point);
 // The robot on a passive domain scaled by s about the rest point x_p = 0 (active ranges kept).
 RobotModel with_passive_domain_scaled(const RobotModel& robot, double s);
+
+// Throws InputError (file, entry, line, column) if a suspension entry has a partial operation
+// (sqrt, log, division, negative power, tan) that may leave its domain over the passive domain
+// (Expression::domain_violation): the loader and the domain sweeps call it.
+void check_suspension_domain(const RobotModel& robot);
 
 }  // namespace fbv
