@@ -113,7 +113,7 @@ const std::vector<std::string>& constant_names() {
   static const std::vector<std::string> names{
       "lambda_max_H", "lambda_min_H", "max_norm_g", "k_g", "k_C", "k_K", "k_B", "k_x",
       "min_lambda_min_K_s", "min_lambda_min_B_s", "max_lambda_max_K_s", "max_lambda_max_B_s", "max_skew_K_s",
-      "max_skew_B_s"};
+      "max_skew_B_s", "k_K_paper", "k_B_paper"};
   return names;
 }
 
@@ -145,6 +145,8 @@ ConstantsReport compute_constants(const RobotModel& robot, const ConstantsOption
     if (wanted("max_lambda_max_B_s")) out.push_back(max_lambda_max_B_s(robot, options));
     for (const char* skew : {"max_skew_K_s", "max_skew_B_s"})
       if (wanted(skew)) out.push_back(max_skew(robot, skew, options));
+    for (const char* paper : {"k_K_paper", "k_B_paper"})
+      if (wanted(paper)) out.push_back(paper_slope_constant(robot, paper, options));
   }
   return report;
 }

@@ -3,7 +3,7 @@
 // For every constant of the planar model and of the rover, the certified enclosure is computed
 // with a small budget (relative gap 1e-2, a time limit of a few seconds: the enclosure must be
 // valid even when the budget runs out), then the quantity is written again here from its
-// definition (METHOD.md, "Constants") and searched by >= 1e5 uniform random samples of its
+// definition (docs/method.md, "Constants") and searched by >= 1e5 uniform random samples of its
 // domain followed by a compass search from the best samples. The checks:
 //   * soundness: the best sampled value lies inside the enclosure's proven side
 //     (<= upper for a supremum, >= lower for an infimum), up to 1e-9 relative for the double
@@ -238,10 +238,10 @@ void report(const std::string& model, const CertifiedConstant& c, const Extreme&
 // error is relative to when it exceeds the value's own (an eigenvalue near 0 of a matrix of
 // norm `scale` is computed to about 1e-16 * scale).
 void check(const std::string& model, const CertifiedConstant& c, const Extreme& e, double at_witness,
-           double witness_tolerance = kWitnessTolerance, double scale = 0) {
+           double witness_tolerance = kWitnessTolerance, double scale = 0, std::size_t min_samples = kSamples) {
   report(model, c, e, at_witness);
   ASSERT_TRUE(std::isfinite(e.value)) << c.name << ": no feasible sample";
-  EXPECT_GE(e.samples, kSamples) << c.name;
+  EXPECT_GE(e.samples, min_samples) << c.name;
   EXPECT_LE(c.lower, c.upper) << c.name;
   EXPECT_TRUE(std::isfinite(c.lower) && std::isfinite(c.upper)) << c.name << " [" << c.lower << ", " << c.upper << "]";
   const auto tol = [scale](double a, double b) { return kDoubleTolerance * std::max({std::fabs(a), std::fabs(b), scale}); };
@@ -415,25 +415,70 @@ double thorough_k_c_at(const Gamma& gamma, SmallVec* best_v = nullptr) {
   return sup_over_directions(gamma, starts, 500, best_v);
 }
 
-// n_p * max |dM_ij/dx_k| of a suspension matrix, by forward differentiation in double.
-template <int N>
-double largest_partial_n(const RobotModel& robot, bool stiffness, const Eigen::VectorXd& xp) {
+// dM/dx_k, k < n_p, of a suspension matrix (the symmetric part for the damping: k_B bounds (38),
+// which sees only that), by central differences of a double evaluation: independent of the
+// duals the search differentiates with. Step h = 1e-5 of the side: an error ~ h^2 times the
+// third derivative, far below the tolerance (point_quantity's scale).
+std::vector<Eigen::MatrixXd> suspension_slopes(const RobotModel& robot, bool stiffness, const Eigen::VectorXd& xp) {
   const int n = robot.n_passive;
-  using D = Dual<double, N>;
-  VectorX<D> xd(n);
-  for (int i = 0; i < n; ++i) xd[i] = D::variable(xp[i], i, n);
-  const MatrixX<D> m = stiffness ? suspension_stiffness<D>(robot, xd) : suspension_damping<D>(robot, xd);
-  double best = 0;
-  for (Eigen::Index e = 0; e < m.size(); ++e)
-    for (int k = 0; k < n && !m(e).is_constant(); ++k) best = std::fmax(best, std::fabs(m(e).gradient()[k]));
-  return n * best;
-}
-double largest_partial(const RobotModel& robot, bool stiffness, const Eigen::VectorXd& xp) {
-  switch (robot.n_passive) {
-    case 2: return largest_partial_n<2>(robot, stiffness, xp);
-    case 3: return largest_partial_n<3>(robot, stiffness, xp);
-    default: return largest_partial_n<Eigen::Dynamic>(robot, stiffness, xp);
+  std::vector<Eigen::MatrixXd> a;
+  for (int k = 0; k < n; ++k) {
+    const double h = 1e-5 * robot.coordinates[k].range.width();
+    Eigen::VectorXd up = xp, down = xp;
+    up[k] += h, down[k] -= h;
+    const VectorX<double> u = up, d = down;
+    Eigen::MatrixXd slope = stiffness ? Eigen::MatrixXd(suspension_stiffness<double>(robot, u) - suspension_stiffness<double>(robot, d))
+                                      : Eigen::MatrixXd(suspension_damping<double>(robot, u) - suspension_damping<double>(robot, d));
+    slope /= 2 * h;
+    if (!stiffness) slope = Eigen::MatrixXd(0.5 * (slope + slope.transpose()));
+    a.push_back(slope);
   }
+  return a;
+}
+
+double spectral_norm(const Eigen::MatrixXd& m) { return Eigen::JacobiSVD<Eigen::MatrixXd>(m).singularValues()[0]; }
+
+Eigen::MatrixXd along(const std::vector<Eigen::MatrixXd>& a, const Eigen::VectorXd& v) {
+  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(a[0].rows(), a[0].cols());
+  for (std::size_t k = 0; k < a.size(); ++k) m += v[static_cast<Eigen::Index>(k)] * a[k];
+  return m;
+}
+
+// sup over unit v of ||sum_k v_k A_k||_2, the tensor's spectral norm, by alternating
+// maximisation (v -> the top singular pair (u, w) of sum_k v_k A_k -> v = (u^T A_k w)_k
+// normalised, which never decreases the norm) from the unit vectors and 8 random starts, each
+// until it stops improving.
+double derivative_norm(const std::vector<Eigen::MatrixXd>& a) {
+  const int n = static_cast<int>(a.size());
+  std::vector<SmallVec> starts = random_unit_vectors(n, 8, 17);
+  for (int k = 0; k < n; ++k) starts.push_back(SmallVec::Unit(n, k));
+  double best = 0;
+  for (SmallVec v : starts) {
+    double norm = spectral_norm(along(a, v));
+    for (int it = 0; it < 100; ++it) {
+      const Eigen::JacobiSVD<Eigen::MatrixXd> svd(along(a, v), Eigen::ComputeFullU | Eigen::ComputeFullV);
+      SmallVec c(n);
+      for (int k = 0; k < n; ++k) c[k] = svd.matrixU().col(0).dot(a[k] * svd.matrixV().col(0));
+      if (c.norm() == 0) break;
+      v = c / c.norm();
+      const double next = spectral_norm(along(a, v));
+      const bool stalled = next <= norm * (1 + 1e-13);
+      norm = std::fmax(norm, next);
+      if (stalled) break;
+    }
+    best = std::fmax(best, norm);
+  }
+  return best;
+}
+
+// The half-sphere direction of the k_K, k_B problems' angle coordinates, written out per n_p.
+Eigen::VectorXd direction_of(const Eigen::VectorXd& angles, int n) {
+  Eigen::VectorXd v(n);
+  if (n == 1) v << 1.0;
+  if (n == 2) v << std::cos(angles[0]), std::sin(angles[0]);
+  if (n == 3) v << std::cos(angles[0]), std::sin(angles[0]) * std::cos(angles[1]), std::sin(angles[0]) * std::sin(angles[1]);
+  EXPECT_LE(n, 3) << "direction_of: write out the direction for n_p > 3";
+  return v;
 }
 
 Eigen::MatrixXd suspension_at(const RobotModel& robot, bool stiffness, const Eigen::VectorXd& xp) {
@@ -622,22 +667,34 @@ TEST_P(ConstantsSoundness, Coriolis) {
   check(m->label, c, e, thorough_k_c_at(christoffel_from_rnea(*m, w)));
 }
 
-void check_partial(const Loaded& m, bool stiffness, const CertifiedConstant& c, std::uint64_t seed) {
+// k_K, k_B against the tensor norm sampled over the passive domain; the witness names the
+// passive point and then its direction's angles, at which the norm along v must reach c.lower.
+void check_derivative_norm(const Loaded& m, bool stiffness, const CertifiedConstant& c, std::uint64_t seed) {
+  const int np = m.robot.n_passive;
   const Box p = domain_of(m.robot, true);
-  const Quantity f = [&](const Eigen::VectorXd& xp) { return largest_partial(m.robot, stiffness, xp); };
-  const Extreme e = search(f, p, 1.0, seed);
-  const Eigen::VectorXd w = witness_of(c, m.robot);
-  ASSERT_EQ(w.size(), p.size());
+  const Quantity f = [&](const Eigen::VectorXd& xp) { return derivative_norm(suspension_slopes(m.robot, stiffness, xp)); };
+  // Each sample is a sup over directions (a dozen alternating maximisations): fewer samples,
+  // refined by compass search, than for the pointwise quantities.
+  constexpr std::size_t kNormSamples = kSamples / 50;
+  const Extreme e = search(f, p, 1.0, seed, kNormSamples, 4);
+  ASSERT_EQ(c.witness.size(), static_cast<std::size_t>(2 * np - 1));
+  Eigen::VectorXd w(np), angles(np - 1);
+  for (int i = 0; i < 2 * np - 1; ++i) {
+    EXPECT_EQ(c.witness[i].first, i < np ? m.robot.coordinates[i].name : "direction_angle_" + std::to_string(i - np + 1));
+    (i < np ? w[i] : angles[i - np]) = c.witness[i].second;
+  }
   EXPECT_TRUE(inside(p, w));
   EXPECT_TRUE(c.valid) << c.note;
-  check(m.label, c, e, f(w));
+  const double along_witness = spectral_norm(along(suspension_slopes(m.robot, stiffness, w), direction_of(angles, np)));
+  EXPECT_GE(along_witness, c.lower * (1 - 1e-6)) << c.name << ": the witness direction does not attain the lower bound";
+  check(m.label, c, e, f(w), kWitnessTolerance, 0, kNormSamples);
 }
 
-TEST_P(ConstantsSoundness, SuspensionPartials) {
+TEST_P(ConstantsSoundness, SuspensionDerivativeNorms) {
   const Loaded* m = &model(GetParam());
   const ConstantsOptions o = budget(2);
-  check_partial(*m, true, k_K(m->robot, o), 51);
-  check_partial(*m, false, k_B(m->robot, o), 52);
+  check_derivative_norm(*m, true, k_K(m->robot, o), 51);
+  check_derivative_norm(*m, false, k_B(m->robot, o), 52);
 }
 
 TEST_P(ConstantsSoundness, SuspensionLargestEigenvalues) {
@@ -836,7 +893,16 @@ PointQuantity point_quantity(const Loaded& m, const std::string& name, double ra
   }
   if (name == "k_K" || name == "k_B") {
     const bool stiffness = name == "k_K";
-    return {[&m, stiffness](const Eigen::VectorXd& xp) { return largest_partial(m.robot, stiffness, xp); }};
+    const int np = m.robot.n_passive;
+    return {[&m, stiffness, np](const Eigen::VectorXd& x) {
+              return spectral_norm(along(suspension_slopes(m.robot, stiffness, x.head(np)), direction_of(x.tail(np - 1), np)));
+            },
+            // Central differences carry a relative error far below 1e-3 of the slopes' size.
+            [&m, stiffness, np](const Eigen::VectorXd& x) {
+              double s = 0;
+              for (const auto& a : suspension_slopes(m.robot, stiffness, x.head(np))) s += a.norm();
+              return 1e6 * s;
+            }};
   }
   const bool stiffness = name.find("K_s") != std::string::npos;
   const bool largest = name.rfind("max_", 0) == 0;

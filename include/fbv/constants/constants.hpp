@@ -2,11 +2,12 @@
 // Each is an enclosure [lower, upper] of the exact constant: for a supremum, `lower` is a
 // rigorous lower bound of the value at the witness point and `upper` a proven bound over the
 // whole domain; for an infimum, `lower` is the proven bound and `upper` the witness value.
-// Definitions: shared/notes/METHOD.md, "Constants". Where each is computed:
+// Definitions: docs/method.md, "Constants". Where each is computed:
 //   lambda_max_H, lambda_min_H                    src/constants/mass_matrix_constants.cpp
 //   max_norm_g, k_g                               src/constants/gravity_constants.cpp
 //   k_C                                           src/constants/coriolis_constant.cpp
-//   k_K, k_B, {min,max}_lambda_{min,max}_{K,B}_s  src/constants/suspension_constants.cpp
+//   k_K, k_B (and the paper's k_K_paper, k_B_paper), {min,max}_lambda_{min,max}_{K,B}_s,
+//   max_skew_{K,B}_s                              src/constants/suspension_constants.cpp
 //   k_x                                           src/constants/equilibrium_bound.cpp
 #pragma once
 
@@ -70,7 +71,7 @@ struct ConstantProblem {
   bnb::Box domain;
   std::vector<std::string> coordinates;  // the domain's dimensions, in order
   // Increasing; an enclosure of the constant when the objective's value is v (max_norm_g is
-  // searched on ||g_eff||^2: sqrt(v); k_K, k_B: n_p v). Empty: the identity. Needs round-upward.
+  // searched on ||g_eff||^2: sqrt(v); k_K_paper, k_B_paper: n_p v). Empty: the identity. Needs round-upward.
   std::function<Interval(double)> to_constant;
 
   // The constant's function at a point, from the objective's fast estimate: no rigour, NaN
@@ -99,7 +100,13 @@ CertifiedConstant k_g(const RobotModel& robot, const ConstantsOptions& options);
 CertifiedConstant k_C(const RobotModel& robot, const ConstantsOptions& options);
 CertifiedConstant k_K(const RobotModel& robot, const ConstantsOptions& options);
 CertifiedConstant k_B(const RobotModel& robot, const ConstantsOptions& options);
+// name: k_K_paper or k_B_paper, the paper's (27)-(28), reported for comparison only.
+CertifiedConstant paper_slope_constant(const RobotModel& robot, const std::string& name, const ConstantsOptions& options);
 CertifiedConstant k_x(const RobotModel& robot, const ConstantsOptions& options);
+// Whether a leaf of k_x's cover that was not excluded touches the boundary of the passive
+// domain: it could hold an equilibrium that leaves the domain, where D says nothing, so k_x is
+// not proven (CertifiedConstant::valid is false). The checker re-derives validity with it.
+bool equilibria_may_reach_passive_boundary(const RobotModel& robot, const bnb::Cover& cover);
 CertifiedConstant max_lambda_max_K_s(const RobotModel& robot, const ConstantsOptions& options);
 CertifiedConstant max_lambda_max_B_s(const RobotModel& robot, const ConstantsOptions& options);
 // name: max_skew_K_s or max_skew_B_s.

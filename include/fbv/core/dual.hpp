@@ -220,34 +220,42 @@ Dual<T, N> unbounded_like(const Dual<T, N>& like) {
   return Dual<T, N>(unbounded_like(like.value()), std::move(d));
 }
 
-// The derivative of |.| over a value v that may change sign: [-1, 1], and for a nested dual an
-// unbounded derivative of that (|.|'' is a Dirac mass at the kink, so no finite enclosure of a
-// second derivative holds across it).
+// The derivative of |.| over a value v that may change sign: [-1, 1], and for a nested dual the
+// derivative of that: sign(v)' dv = delta(v) dv, unbounded along every variable v moves with (a
+// Dirac mass at the kink, so no finite enclosure holds across it) and exactly 0 along the
+// others (an exactly zero enclosure of dv is 0 over the whole box).
 inline Interval kink_slope(const Interval&) { return Interval(-1.0, 1.0); }
 template <class T, int N>
 Dual<T, N> kink_slope(const Dual<T, N>& v) {
   typename Dual<T, N>::Gradient d = v.gradient();
-  for (Eigen::Index i = 0; i < d.size(); ++i) d[i] = unbounded_like(d[i]);
+  for (Eigen::Index i = 0; i < d.size(); ++i)
+    if (!(d[i] == T(0.0))) d[i] = unbounded_like(d[i]);
   return Dual<T, N>(kink_slope(v.value()), std::move(d));
 }
 
-// Where min/max may switch branches inside the box: the hull of both derivatives (Clarke's
-// gradient), and for a nested dual unbounded derivatives of that (the derivative jumps).
-inline Interval switch_hull(const Interval& a, const Interval& b) { return fbv::hull(a, b); }
+// A derivative of min/max where the active branch may switch inside the box, s = x - y the
+// switching function: the hull of both derivatives a, b (Clarke's gradient), and for a nested
+// dual the derivative of that, which jumps across {s = 0}: unbounded along every variable s
+// moves with, the hull again along the others.
+inline Interval switch_hull(const Interval& a, const Interval& b, const Interval&) { return fbv::hull(a, b); }
 template <class T, int N>
-Dual<T, N> switch_hull(const Dual<T, N>& a, const Dual<T, N>& b) {
-  const Dual<T, N>& shape = a.gradient().size() >= b.gradient().size() ? a : b;
-  typename Dual<T, N>::Gradient d = shape.gradient();
-  for (Eigen::Index i = 0; i < d.size(); ++i) d[i] = unbounded_like(d[i]);
-  return Dual<T, N>(switch_hull(a.value(), b.value()), std::move(d));
+Dual<T, N> switch_hull(const Dual<T, N>& a, const Dual<T, N>& b, const Dual<T, N>& s) {
+  const auto n = std::max({a.gradient().size(), b.gradient().size(), s.gradient().size()});
+  typename Dual<T, N>::Gradient d(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const T ai = a.gradient().size() ? a.gradient()[i] : T(0.0), bi = b.gradient().size() ? b.gradient()[i] : T(0.0);
+    const bool moves = s.gradient().size() && !(s.gradient()[i] == T(0.0));
+    d[i] = moves ? unbounded_like(fbv::detail::switch_hull(ai, bi, s.value())) : switch_hull(ai, bi, s.value());
+  }
+  return Dual<T, N>(switch_hull(a.value(), b.value(), s.value()), std::move(d));
 }
 
 template <class T, int N>
 typename Dual<T, N>::Gradient switch_hull_gradient(const typename Dual<T, N>::Gradient& a,
-                                                   const typename Dual<T, N>::Gradient& b) {
+                                                   const typename Dual<T, N>::Gradient& b, const T& s) {
   const auto n = std::max(a.size(), b.size());
   typename Dual<T, N>::Gradient r(n);
-  for (Eigen::Index i = 0; i < n; ++i) r[i] = switch_hull(a.size() ? a[i] : T(0.0), b.size() ? b[i] : T(0.0));
+  for (Eigen::Index i = 0; i < n; ++i) r[i] = switch_hull(a.size() ? a[i] : T(0.0), b.size() ? b[i] : T(0.0), s);
   return r;
 }
 
@@ -274,7 +282,8 @@ Dual<T, N> min(const Dual<T, N>& x, const Dual<T, N>& y) {
   if constexpr (detail::kOverIntervals<T>) {
     if (certainly_le(detail::innermost(x), detail::innermost(y))) return x;
     if (certainly_le(detail::innermost(y), detail::innermost(x))) return y;
-    return Dual<T, N>(min(x.value(), y.value()), detail::switch_hull_gradient<T, N>(x.gradient(), y.gradient()));
+    return Dual<T, N>(min(x.value(), y.value()),
+                      detail::switch_hull_gradient<T, N>(x.gradient(), y.gradient(), x.value() - y.value()));
   } else {
     return y.value() < x.value() ? y : x;
   }
