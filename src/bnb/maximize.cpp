@@ -185,11 +185,17 @@ Result maximize(const Objective& f, const Box& domain, const Options& options) {
   double lower = -kInf;
   std::vector<double> witness = midpoint(domain);
   std::vector<std::pair<std::string, double>> witness_parameters;
+  // The best estimate a rigorous evaluation has confirmed: a probe is tried as a witness when
+  // its estimate beats it. Crediting the estimate alone would stop the search at a point where
+  // the estimate is high and the rigorous value is not (at a kink, the estimate takes one
+  // branch and the enclosure the hull of both), and better probes would never be tried.
   double best_estimate = -kInf;
   // A witness counts only through a rigorous evaluation at its point.
   auto try_witness = [&](const std::vector<double>& x) {
     const Witness w = f.witness(x);
-    if (w.valid && w.value.lower() > lower) lower = w.value.lower(), witness = w.point, witness_parameters = w.parameters;
+    if (!w.valid) return;
+    best_estimate = std::max(best_estimate, std::min(f.estimate(w.point), w.value.lower()));
+    if (w.value.lower() > lower) lower = w.value.lower(), witness = w.point, witness_parameters = w.parameters;
   };
 
   {
@@ -197,7 +203,6 @@ Result maximize(const Objective& f, const Box& domain, const Options& options) {
     nodes[0].upper = root.infeasible ? -kInf : root.value.upper();
     open.push({0, nodes[0].upper, domain, std::move(root.gradient)});
     try_witness(witness);
-    best_estimate = f.estimate(witness);
     try_witness(local_search(f, witness, domain));
     result.boxes = 1;
   }
@@ -226,6 +231,7 @@ Result maximize(const Objective& f, const Box& domain, const Options& options) {
     tbb::parallel_for(std::size_t(0), batch.size(), [&](std::size_t i) { splits[i] = split_and_evaluate(f, batch[i], domain); });
 
     std::optional<std::vector<double>> new_best;
+    double new_best_estimate = -kInf;
     for (std::size_t i = 0; i < batch.size(); ++i) {
       OpenBox& parent = batch[i];
       SplitResult& s = splits[i];
@@ -243,7 +249,8 @@ Result maximize(const Objective& f, const Box& domain, const Options& options) {
         n.upper = c.eval.infeasible ? -kInf : std::min(c.eval.value.upper(), parent.upper);
         nodes.push_back(n);
         ++result.boxes;
-        if (!c.eval.infeasible && c.probe_estimate > best_estimate) best_estimate = c.probe_estimate, new_best = c.probe;
+        if (!c.eval.infeasible && c.probe_estimate > std::max(best_estimate, new_best_estimate))
+          new_best_estimate = c.probe_estimate, new_best = c.probe;
         if (n.upper <= lower)
           closed_upper = std::max(closed_upper, n.upper);  // pruned: cannot hold the maximum
         else
