@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
     cpu[exact] = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
     wall[exact] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::printf("%-8s wall %8.2f s  cpu %8.2f s  %s  (%s)\n", exact ? "--exact" : "fast", wall[exact], cpu[exact],
-                r.ok() ? "passed" : "FAILED", r.elementary_functions.c_str());
+                r.replays() ? "replays" : "FAILED", r.elementary_functions.c_str());
   }
   std::printf("--exact / fast: wall %.2f, cpu %.2f\n", wall[1] / wall[0], cpu[1] / cpu[0]);
   return 0;

@@ -7,4 +7,6 @@ inline constexpr int kNotCertified = 1;  // a sufficient condition is violated f
 inline constexpr int kInconclusive = 2;  // bounds too loose or budget exhausted
 inline constexpr int kBadInput = 3;      // unreadable/malformed input, wrong sizes, NaN, ...
 inline constexpr int kInternal = 4;      // a bug or a broken floating-point environment
+// `check`: the certificate does not replay (stale inputs, or a claim the replay contradicts).
+inline constexpr int kCertificateRejected = 5;
 }  // namespace fbv::exit_code

@@ -1,204 +1,346 @@
 #include "fbv/checker/check.hpp"
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
 #include <algorithm>
 #include <cmath>
 #include <optional>
-#include <cstdlib>
-#include <fstream>
-#include <nlohmann/json.hpp>
+#include <set>
+#include <stdexcept>
 
-#include "fbv/bnb/cover.hpp"
+#include "fbv/bnb/box.hpp"
 #include "fbv/certify/certificate.hpp"
-#include "fbv/certify/conditions.hpp"
 #include "fbv/checker/mpfi_elementary.hpp"
 #include "fbv/constants/constants.hpp"
-
-#include <fmt/format.h>
+#include "fbv/exit_codes.hpp"
 #include "fbv/io/input_error.hpp"
 
 namespace fbv {
 namespace {
 
-double exact(const nlohmann::json& s) { return std::strtod(s.get<std::string>().c_str(), nullptr); }
-Interval exact_interval(const nlohmann::json& j) { return Interval(exact(j[0]), exact(j[1])); }
-
-bnb::Cover read_cover(const nlohmann::json& j) {
-  bnb::Cover c;
-  c.minimizing = j.at("minimizing").get<bool>();
-  for (const auto& d : j.at("domain")) c.domain.push_back(exact_interval(d));
-  for (char ch : j.at("splits").get<std::string>()) c.splits.push_back(ch == '.' ? -1 : static_cast<std::int16_t>(ch - 'a'));
-  for (const auto& b : j.at("leaf_bounds")) c.leaf_bound.push_back(exact(b));
-  return c;
-}
-
-// Re-evaluates every node of the cover with the problem's inclusion function, each node's bound
-// being the tighter of its own and its parent's (both hold on it), and returns the extreme leaf
-// bound: the largest upper bound when maximising, the smallest lower bound when minimising.
-double replay_cover(const ConstantProblem& p, const bnb::Cover& cover) {
-  RoundingScope rounding;
-  const bool minimizing = cover.minimizing;
-  const double none = minimizing ? INFINITY : -INFINITY;
-  double extreme = none;
-  struct Node {
-    bnb::Box box;
-    double inherited;
-  };
-  std::vector<Node> stack{{cover.domain, -none}};
-  std::size_t next = 0;
-  while (!stack.empty()) {
-    Node n = std::move(stack.back());
-    stack.pop_back();
-    const bnb::Evaluation e = p.objective->evaluate(n.box);
-    const double own = e.infeasible ? none : (minimizing ? e.value.lower() : e.value.upper());
-    const double bound = minimizing ? std::fmax(own, n.inherited) : std::fmin(own, n.inherited);
-    const int dim = cover.splits.at(next++);
-    if (dim < 0) {
-      extreme = minimizing ? std::fmin(extreme, bound) : std::fmax(extreme, bound);
-      continue;
-    }
-    auto [left, right] = bnb::bisect(n.box, dim);
-    stack.push_back({std::move(right), bound});
-    stack.push_back({std::move(left), bound});
-  }
-  return extreme;
-}
+namespace fs = std::filesystem;
 
 // Under --exact the inclusion functions see MPFI's enclosures, a few ulps tighter than the fast
 // core's, and the steps that are not inclusion-isotone (midpoint preconditioning, approximate
-// eigenvectors) can carry that into the last digits of a bound, to either side. A re-derived
-// bound that misses the claimed one by at most this relative amount confirms the claim, and the
-// conditions are re-derived from the bound this replay proves; a larger miss is a failure.
+// eigenvectors) can carry that into the last digits of a bound, to either side. A recomputed
+// number that differs from the claimed one by at most this relative amount confirms the claim;
+// the conditions are derived from the recomputed numbers in any case. The fast replay must
+// reproduce the search bit for bit.
 constexpr double kExactRelativeSlack = 1e-12;
 
-Interval to_constant(const ConstantProblem& p, double v) {
-  RoundingScope rounding;
-  return p.to_constant ? p.to_constant(v) : Interval(v);
-}
+bool same_interval(const Interval& a, const Interval& b) { return a.lower() == b.lower() && a.upper() == b.upper(); }
+
+class Replay {
+ public:
+  Replay(CheckReport& report, const CheckOptions& options) : r_(report), exact_(options.exact) {}
+
+  bool expect(bool ok, const std::string& line) {
+    (ok ? r_.passed : r_.failed).push_back(line);
+    return ok;
+  }
+  // A check whose success is summed up in another line: only a failure is reported.
+  bool require(bool ok, const std::string& failure) {
+    if (!ok) r_.failed.push_back(failure);
+    return ok;
+  }
+  void note(const std::string& line) { r_.not_checked.push_back(line); }
+
+  // Bit for bit in the fast replay; within kExactRelativeSlack under --exact.
+  bool agrees(double recomputed, double claimed) const {
+    if (recomputed == claimed) return true;
+    if (!exact_ || !std::isfinite(recomputed) || !std::isfinite(claimed)) return false;
+    return std::fabs(recomputed - claimed) <= kExactRelativeSlack * std::fmax(std::fabs(recomputed), std::fabs(claimed));
+  }
+  bool agrees(const Interval& recomputed, const Interval& claimed) const {
+    return agrees(recomputed.lower(), claimed.lower()) && agrees(recomputed.upper(), claimed.upper());
+  }
+
+  // Every file the certificate hashes is a regular file with that digest; the model and the
+  // gains are among them. False: nothing below means anything.
+  bool inputs_unchanged(const Certificate& c, const fs::path& folder) {
+    bool ok = true;
+    std::set<std::string> hashed;
+    for (const auto& [path, digest] : c.input_sha256) {
+      hashed.insert(path);
+      try {
+        const bool same = sha256_of_file(folder / path) == digest;
+        ok = expect(same, "input " + path + (same ? " unchanged" : " changed since certification: certify again")) && ok;
+      } catch (const InputError& e) {
+        ok = expect(false, "input " + path + ": " + e.what());
+      }
+    }
+    for (const auto& [role, path] : {std::pair{"model", c.model}, std::pair{"gains", c.gains}})
+      if (!hashed.count(path)) ok = expect(false, std::string("the ") + role + " file " + path + " is not among the hashed inputs");
+    return ok;
+  }
+
+  // The hash table names exactly the files the loaders read.
+  bool inputs_are_what_the_loaders_read(const Certificate& c, const RobotModel& robot, const Gains& gains, const fs::path& folder) {
+    std::vector<std::string> read;
+    for (const auto& [path, file] : certified_inputs(robot, gains, folder)) read.push_back(path);
+    std::set<std::string> hashed;
+    for (const auto& [path, digest] : c.input_sha256) hashed.insert(path);
+    bool ok = true;
+    for (const auto& p : read)
+      if (!hashed.count(p)) ok = expect(false, "input " + p + " is read by the loaders but not hashed by the certificate");
+    for (const auto& p : hashed)
+      if (std::find(read.begin(), read.end(), p) == read.end())
+        ok = expect(false, "input " + p + " is hashed but neither the model nor the gains loader reads it");
+    if (ok) expect(true, fmt::format("the certificate hashes exactly the {} files the loaders read", read.size()));
+    return ok;
+  }
+
+  bool domain_is_the_models(const Certificate& c, const RobotModel& robot) {
+    bool same = c.domain.size() == robot.coordinates.size();
+    for (std::size_t i = 0; same && i < c.domain.size(); ++i)
+      same = c.domain[i].first == robot.coordinates[i].name && same_interval(c.domain[i].second, robot.coordinates[i].range);
+    return expect(same, "domain is the model's (coordinates, order and ranges)");
+  }
+
+  bool alpha_is_the_gains(const Certificate& c, const Gains& gains) {
+    if (gains.alpha)
+      return expect(!c.alpha_chosen && same_interval(c.alpha, *gains.alpha),
+                    fmt::format("alpha is the gains file's {}", to_string(*gains.alpha)));
+    return expect(c.alpha_chosen && c.alpha.lower() > 0.0,
+                  fmt::format("alpha = {} was chosen by fbverify (the gains file gives none); conditions re-derived for it",
+                              to_string(c.alpha)));
+  }
+
+  // The constant, recomputed from its cover and witness; nullopt when the cover is not a cover
+  // of the constant's own problem (nothing to replay).
+  std::optional<CertifiedConstant> constant(const RobotModel& robot, const CertificateConstant& e, const ConstantProblem& p) {
+    const std::string& name = e.name;
+    const bool supremum = p.sense == Sense::kSupremum;
+    const char* sense = supremum ? "a supremum" : "an infimum";
+    bool shape = require(e.sense == p.sense, name + ": the certificate does not call it " + sense + ", which it is");
+    bool same_domain = e.cover_coordinates == p.coordinates && e.cover.domain.size() == p.domain.size();
+    for (std::size_t i = 0; same_domain && i < p.domain.size(); ++i) same_domain = same_interval(e.cover.domain[i], p.domain[i]);
+    shape = require(same_domain, fmt::format("{}: the cover's domain is not the constant's ({} coordinates {}, with their ranges)",
+                                             name, p.coordinates.size(), fmt::join(p.coordinates, ", "))) && shape;
+    shape = require(e.cover.minimizing == !supremum, name + ": the cover does not " + (supremum ? "maximise" : "minimise")) && shape;
+    if (!shape) return std::nullopt;
+
+    std::vector<double> leaves;
+    double extreme;
+    try {
+      extreme = replay_cover(p, e.cover, leaves);
+    } catch (const std::invalid_argument& err) {
+      expect(false, name + ": " + err.what());
+      return std::nullopt;
+    }
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < leaves.size(); ++i) differing += !agrees(leaves[i], e.cover.leaf_bound[i]);
+    require(differing == 0, fmt::format("{}: {} of the {} recorded leaf bounds differ from the re-evaluated ones", name, differing,
+                                        leaves.size()));
+    const Interval proven = to_constant(p, extreme);
+
+    const auto attained = witness_value(robot, e, p);
+    if (!attained) return std::nullopt;
+    CertifiedConstant c;
+    c.name = name;
+    c.sense = p.sense;
+    c.lower = supremum ? attained->lower() : proven.lower();
+    c.upper = supremum ? proven.upper() : attained->upper();
+    c.witness = e.witness;
+    c.cover = e.cover;
+    c.cover_coordinates = e.cover_coordinates;
+    if (!require(c.lower <= c.upper, fmt::format("{}: the witness's value {} lies beyond the proven bound {}", name,
+                                                 supremum ? c.lower : c.upper, supremum ? c.upper : c.lower)))
+      return std::nullopt;
+    const bool agree = agrees(c.lower, e.lower) && agrees(c.upper, e.upper);
+    c.valid = name != "k_x" || !equilibria_may_reach_passive_boundary(robot, e.cover);
+    const bool ball = name == "min_lambda_min_K_s" || name == "min_lambda_min_B_s";
+    std::string line = fmt::format("{}: {} over its {} coordinates{}; {} leaves partition the domain; re-derived [{:.{}g}, {:.{}g}]{}",
+                                   name, sense, p.coordinates.size(),
+                                   ball ? fmt::format(" with ||x_p|| <= {:.17g}", ball_radius_) : std::string(), leaves.size(),
+                                   c.lower, agree ? 10 : 17, c.upper, agree ? 10 : 17,
+                                   c.valid ? "" : ", NOT proven (equilibria may reach the passive boundary)");
+    if (!agree) line += fmt::format(", the certificate claims [{:.17g}, {:.17g}]", e.lower, e.upper);
+    else if (c.lower != e.lower || c.upper != e.upper) line += " (within 1e-12 of the claim; the conditions use the re-derived one)";
+    if (c.valid != e.valid) line += std::string(", which the certificate's `valid: ") + (e.valid ? "true" : "false") + "` contradicts";
+    expect(agree && c.valid == e.valid && differing == 0, line);
+    return c;
+  }
+
+ private:
+  // Re-evaluates every node of the cover with the problem's inclusion function, each node's
+  // bound being the tighter of its own and its parent's (both hold on it); returns the extreme
+  // leaf bound and every leaf's, in preorder. Throws std::invalid_argument if the splits are
+  // not a complete bisection tree of the domain with one bound per leaf.
+  static double replay_cover(const ConstantProblem& p, const bnb::Cover& cover, std::vector<double>& leaves) {
+    RoundingScope rounding;
+    const bool minimizing = cover.minimizing;
+    const double none = minimizing ? INFINITY : -INFINITY;
+    double extreme = none;
+    struct Node {
+      bnb::Box box;
+      double inherited;
+    };
+    std::vector<Node> stack{{cover.domain, -none}};
+    std::size_t next = 0;
+    while (!stack.empty()) {
+      Node n = std::move(stack.back());
+      stack.pop_back();
+      if (next >= cover.splits.size()) throw std::invalid_argument("cover: the split sequence ends early");
+      const int dim = cover.splits[next++];
+      if (dim >= static_cast<int>(n.box.size()) || (dim >= 0 && !bnb::splittable(n.box, dim)))
+        throw std::invalid_argument("cover: a split that cannot be made");
+      const bnb::Evaluation e = p.objective->evaluate(n.box);
+      const double own = e.infeasible ? none : (minimizing ? e.value.lower() : e.value.upper());
+      const double bound = minimizing ? std::fmax(own, n.inherited) : std::fmin(own, n.inherited);
+      if (dim < 0) {
+        leaves.push_back(bound);
+        extreme = minimizing ? std::fmin(extreme, bound) : std::fmax(extreme, bound);
+        continue;
+      }
+      auto [left, right] = bnb::bisect(n.box, dim);
+      stack.push_back({std::move(right), bound});
+      stack.push_back({std::move(left), bound});
+    }
+    if (next != cover.splits.size()) throw std::invalid_argument("cover: splits after the tree is complete");
+    if (leaves.size() != cover.leaf_bound.size())
+      throw std::invalid_argument(fmt::format("cover: {} leaf bounds recorded for {} leaves", cover.leaf_bound.size(), leaves.size()));
+    return extreme;
+  }
+
+  static Interval to_constant(const ConstantProblem& p, double v) {
+    RoundingScope rounding;
+    return p.to_constant ? p.to_constant(v) : Interval(v);
+  }
+
+  // The constant's value at the witness (an enclosure), which lies in the problem's domain; a
+  // witness under a payload range names the admissible payload it was attained at.
+  std::optional<Interval> witness_value(const RobotModel& robot, const CertificateConstant& e, const ConstantProblem& p) {
+    const std::string& name = e.name;
+    const std::size_t n = p.coordinates.size();
+    bool ok = e.witness.size() >= n;
+    std::vector<double> point;
+    for (std::size_t i = 0; ok && i < n; ++i) {
+      ok = e.witness[i].first == p.coordinates[i] && p.domain[i].contains(e.witness[i].second);
+      point.push_back(ok ? e.witness[i].second : 0.0);
+    }
+    if (!require(ok, name + ": the witness does not name the constant's coordinates, in order, inside its domain")) return std::nullopt;
+    const std::vector<std::pair<std::string, double>> extra(e.witness.begin() + static_cast<std::ptrdiff_t>(n), e.witness.end());
+    std::optional<RobotModel> at;
+    std::optional<ConstantProblem> at_problem;
+    if (!extra.empty()) {
+      const auto index = recorded_candidate(extra);
+      const auto candidates = robot.payload ? payload_candidates(*robot.payload) : std::vector<PayloadPoint>{};
+      const bool known = index && *index >= 0 && *index < static_cast<int>(candidates.size()) &&
+                         extra == witness_entries(candidates, *index);
+      if (!require(known, name + ": the witness's payload is not one of the model's admissible payload candidates")) return std::nullopt;
+      at.emplace(at_payload(robot, candidates[*index]));
+      at_problem.emplace(constant_problem(*at, name, ball_radius_));
+    }
+    RoundingScope rounding;
+    const bnb::Witness w = (at_problem ? *at_problem : p).objective->witness(point);
+    const bool supremum = p.sense == Sense::kSupremum;
+    if (!require(w.valid, name + ": the witness is not a feasible point")) return std::nullopt;
+    return to_constant(p, supremum ? w.value.lower() : w.value.upper());
+  }
+
+ public:
+  double ball_radius_ = 0;  // of the minima over ||x_p|| <= k_x, once k_x is re-derived
+
+ private:
+  CheckReport& r_;
+  bool exact_;
+};
 
 }  // namespace
 
-CheckReport check_certificate(const std::filesystem::path& file, const CheckOptions& options) {
+int exit_code_of(const CheckReport& report) {
+  if (!report.replays()) return exit_code::kCertificateRejected;
+  switch (report.verdict) {
+    case Verdict::kCertified: return exit_code::kSuccess;
+    case Verdict::kNotCertified: return exit_code::kNotCertified;
+    case Verdict::kInconclusive: return exit_code::kInconclusive;
+  }
+  return exit_code::kInternal;
+}
+
+CheckReport check_certificate(const fs::path& file, const CheckOptions& options) {
   // Before anything is evaluated (the model's constant subexpressions too).
   const ElementaryBackendScope backend(options.exact ? mpfi_backend() : libm_backend());
-  std::ifstream in(file);
-  if (!in) throw InputError({file.string()}, "cannot read the certificate");
-  nlohmann::json j;
+  const Certificate cert = CertificateFile::read(file);
+  CheckReport report;
+  report.elementary_functions = elementary_backend().name;
+  report.elementary_functions_proven = elementary_backend().proven;
+  Replay replay(report, options);
+  const fs::path folder = file.parent_path().empty() ? "." : file.parent_path();
+
+  // What the certificate is about comes first: while it is in doubt, replaying covers proves
+  // nothing (and costs the most), so a failure there ends the check.
+  bool about = replay.expect(cert.transcendental_assumption == kTranscendentalAssumption,
+                             "the transcendental assumption is this fbverify's");
+  about = replay.expect(cert.scope == kCertificateScope, "the stated scope is this fbverify's") && about;
+  if (!replay.inputs_unchanged(cert, folder) || !about) return report;
+  std::optional<RobotModel> robot;
+  std::optional<Gains> gains;
   try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError({file.string()}, std::string("not a JSON certificate: ") + e.what());
+    robot.emplace(load_robot_model(folder / cert.model));
+    gains.emplace(load_gains(folder / cert.gains, *robot, {.assume_integral = cert.assume_integral}));
+  } catch (const InputError& e) {
+    replay.expect(false, std::string("the inputs do not load: ") + e.what());
+    return report;
   }
-  if (!j.contains("fbverify_certificate") || j["fbverify_certificate"] != kCertificateFormat)
-    throw InputError({file.string()}, "not an fbverify certificate of format " + std::to_string(kCertificateFormat));
-  CheckReport r;
-  r.elementary_functions = elementary_backend().name;
-  r.elementary_functions_proven = elementary_backend().proven;
-  const std::filesystem::path folder = file.parent_path().empty() ? "." : file.parent_path();
+  if (cert.assume_integral)
+    replay.note("the certificate assumes --assume-integral: it is about the PID of the `i:` values even where the gains "
+                "file's controller clamps the integral term to 0");
+  about = replay.inputs_are_what_the_loaders_read(cert, *robot, *gains, folder);
+  about = replay.domain_is_the_models(cert, *robot) && about;
+  if (!replay.alpha_is_the_gains(cert, *gains) || !about) return report;
 
-  for (const auto& [path, digest] : j["inputs"]["sha256"].items()) {
-    const std::filesystem::path p = folder / path;
-    std::string actual;
-    try {
-      actual = sha256_of_file(p);
-    } catch (const InputError&) {
-      r.failed.push_back("input " + path + " is missing");
+  // Exactly the constants the conditions use, each once; k_x first (its bound is the radius of
+  // the minima over ||x_p|| <= k_x).
+  const std::vector<std::string>& needed = constants_the_conditions_use();
+  std::vector<const CertificateConstant*> entries;
+  bool complete = true;
+  for (const std::string& name : needed) {
+    const auto n = std::count_if(cert.constants.begin(), cert.constants.end(), [&](const auto& e) { return e.name == name; });
+    const auto it = std::find_if(cert.constants.begin(), cert.constants.end(), [&](const auto& e) { return e.name == name; });
+    complete = replay.require(n == 1, name + (n == 0 ? " is missing" : " appears more than once")) && complete;
+    if (n >= 1) entries.push_back(&*it);
+  }
+  for (const auto& e : cert.constants)
+    if (std::find(needed.begin(), needed.end(), e.name) == needed.end())
+      complete = replay.expect(false, e.name + " is not a constant the conditions use: a certificate carries exactly those");
+  std::stable_partition(entries.begin(), entries.end(), [](const auto* e) { return e->name == "k_x"; });
+  ConstantsReport constants;
+  for (const CertificateConstant* e : entries) {
+    const bool ball = e->name == "min_lambda_min_K_s" || e->name == "min_lambda_min_B_s";
+    const ConstantProblem problem = constant_problem(*robot, e->name, ball ? replay.ball_radius_ : 0.0);
+    const auto c = replay.constant(*robot, *e, problem);
+    if (!c) {
+      complete = false;
       continue;
     }
-    (actual == digest.get<std::string>() ? r.passed : r.failed).push_back("input " + path + (actual == digest ? " unchanged" : " changed since certification"));
+    // The minima must hold over the ball of the k_x the conditions use, the re-derived one; the
+    // cover was searched over the claimed one's ball. The larger holds both (--exact may move
+    // k_x by an ulp either way), and is what the minima are replayed over.
+    if (e->name == "k_x") replay.ball_radius_ = std::fmax(c->upper, e->upper);
+    constants.constants.push_back(*c);
   }
-  if (!r.failed.empty()) return r;  // nothing below means anything for other inputs
+  if (!complete) return report;
 
-  const RobotModel robot = load_robot_model(folder / j["inputs"]["model"].get<std::string>());
-  const Gains gains = load_gains(folder / j["inputs"]["gains"].get<std::string>(), robot);
-  bool domain_ok = true;
-  for (const auto& c : robot.coordinates) {
-    const auto& d = j["domain"][c.name];
-    domain_ok = domain_ok && !d.is_null() && exact_interval(d).lower() == c.range.lower() && exact_interval(d).upper() == c.range.upper();
+  const ConditionConstants cc = condition_constants(constants);
+  const std::vector<ConditionResult> conditions = evaluate_conditions(cc, *gains, cert.alpha);
+  bool same = conditions.size() == cert.conditions.size();
+  for (std::size_t i = 0; same && i < conditions.size(); ++i) {
+    const ConditionResult& a = conditions[i];
+    const CertificateCondition& b = cert.conditions[i];
+    same = a.id == b.id && a.truth == b.truth && a.decides == b.decides && replay.agrees(a.value, b.value) &&
+           replay.agrees(a.threshold, b.threshold) && replay.agrees(a.margin, b.margin);
   }
-  (domain_ok ? r.passed : r.failed).push_back("domain is the model's domain");
-
-  ConstantsReport report;
-  for (const auto& [name, e] : j["constants"].items()) {
-    CertifiedConstant c;
-    c.name = name;
-    c.sense = e["sense"] == "supremum" ? Sense::kSupremum : Sense::kInfimum;
-    c.lower = exact(e["enclosure"][0]);
-    c.upper = exact(e["enclosure"][1]);
-    c.valid = e["valid"].get<bool>();
-    if (e.contains("witness"))
-      for (const auto& [coordinate, v] : e["witness"].items()) c.witness.emplace_back(coordinate, exact(v));
-    report.constants.push_back(c);
-    const bnb::Cover cover = read_cover(e["cover"]);
-    bool prefix_ok = cover.domain.size() <= robot.coordinates.size();
-    for (std::size_t i = 0; prefix_ok && i < cover.domain.size(); ++i)
-      prefix_ok = cover.domain[i].lower() == robot.coordinates[i].range.lower() && cover.domain[i].upper() == robot.coordinates[i].range.upper();
-    double extreme = cover.minimizing ? INFINITY : -INFINITY;
-    std::size_t leaves = 0;
-    try {
-      bnb::for_each_leaf(cover, [&](const bnb::Box&, double b) {
-        ++leaves;
-        extreme = cover.minimizing ? std::fmin(extreme, b) : std::fmax(extreme, b);
-      });
-    } catch (const std::invalid_argument& err) {
-      r.failed.push_back(name + ": " + err.what());
-      continue;
-    }
-    const bool supremum = c.sense == Sense::kSupremum;
-    (prefix_ok && supremum != cover.minimizing ? r.passed : r.failed).push_back(name + ": cover domain is the model's domain");
-    // The suspension minima are proven over ||x_p|| <= the certified k_x.
-    const double radius = j["constants"].contains("k_x") ? exact(j["constants"]["k_x"]["enclosure"][1]) : 0.0;
-    const ConstantProblem problem = constant_problem(robot, name, radius);
-    const Interval replayed = to_constant(problem, replay_cover(problem, cover));
-    const double proven = supremum ? replayed.upper() : replayed.lower();
-    double& claimed = supremum ? report.constants.back().upper : report.constants.back().lower;
-    const bool proves_claim = supremum ? proven <= claimed : proven >= claimed;
-    const bool near_claim = options.exact && std::fabs(proven - claimed) <= kExactRelativeSlack * std::fabs(claimed);
-    std::string line = fmt::format("{}: {} leaves partition the domain; re-evaluated, they prove {} {:.{}g}", name,
-                                   leaves, supremum ? "<=" : ">=", proven, proves_claim ? 10 : 17);
-    if (!proves_claim) line += fmt::format(" (the certificate claims {:.17g})", claimed);
-    if (!proves_claim && near_claim) {
-      line += "; the conditions use the proven bound";
-      claimed = proven;
-    }
-    (proves_claim || near_claim ? r.passed : r.failed).push_back(line);
-    std::vector<double> point;
-    for (const auto& coordinate : problem.coordinates)
-      for (const auto& [n, v] : c.witness)
-        if (n == coordinate) point.push_back(v);
-    bool witness_ok = point.size() == problem.coordinates.size();
-    // A witness under a payload range names the admissible payload it was attained at.
-    std::optional<RobotModel> at;
-    std::optional<ConstantProblem> at_problem;
-    if (const auto index = recorded_candidate(c.witness); index && robot.payload) {
-      const auto candidates = payload_candidates(*robot.payload);
-      witness_ok = witness_ok && *index < static_cast<int>(candidates.size());
-      if (witness_ok) {
-        for (const auto& entry : witness_entries(candidates, *index))
-          witness_ok = witness_ok && std::find(c.witness.begin(), c.witness.end(), entry) != c.witness.end();
-        at.emplace(at_payload(robot, candidates[*index]));
-        at_problem.emplace(constant_problem(*at, name, radius));
-      }
-    }
-    if (witness_ok) {
-      RoundingScope rounding;
-      const bnb::Witness w = (at_problem ? *at_problem : problem).objective->witness(point);
-      const Interval value = to_constant(problem, supremum ? w.value.lower() : w.value.upper());
-      witness_ok = w.valid && (supremum ? value.lower() >= c.lower : value.upper() <= c.upper);
-    }
-    (witness_ok ? r.passed : r.failed).push_back(name + ": the witness attains the claimed " + (supremum ? "lower" : "upper") + " side");
-  }
-  const ConditionConstants cc = condition_constants(report);
-  const Interval alpha = exact_interval(j["alpha"]);
-  const auto conditions = evaluate_conditions(cc, gains, alpha);
-  for (const auto& rec : j["conditions"]) {
-    bool same = false;
-    for (const auto& c : conditions)
-      if (c.id == rec["id"]) same = rec["truth"] == to_string(c.truth);
-    (same ? r.passed : r.failed).push_back("condition (" + rec["id"].get<std::string>() + ") re-derived: " + rec["truth"].get<std::string>());
-  }
-  const bool verdict_same = j["verdict"] == to_string(verdict_of(conditions));
-  (verdict_same ? r.passed : r.failed).push_back("verdict re-derived: " + j["verdict"].get<std::string>());
-  return r;
+  std::string re_derived;
+  for (const auto& c : conditions) re_derived += fmt::format(" ({}) {};", c.id, to_string(c.truth));
+  replay.expect(same, "conditions re-derived:" + re_derived + (same ? "" : " the certificate claims otherwise"));
+  report.verdict = verdict_of(conditions);
+  replay.expect(report.verdict == cert.verdict, std::string("verdict re-derived: ") + to_string(report.verdict) +
+                                                    (report.verdict == cert.verdict ? "" : std::string(", the certificate claims ") +
+                                                                                              to_string(cert.verdict)));
+  return report;
 }
 
 }  // namespace fbv

@@ -1,6 +1,6 @@
 // fbverify check CERT...: replays certificates (see fbv/checker/check.hpp for what it covers).
 // Several certificates (`fbverify check proofs/*.cert.json`) are one CI gate: every one is
-// replayed, and the command fails if any does.
+// replayed, and the command succeeds only if every one replays and certifies.
 #include <iostream>
 
 #include "cli/commands.hpp"
@@ -20,7 +20,12 @@ void register_check(CLI::App& app, CommandRunner& runner) {
   cmd->callback([&runner] {
     runner = [] {
       return guarded([] {
-        bool all_ok = true;
+        // Several certificates: the first one that does not replay decides, else the weakest
+        // verdict (not certified before inconclusive before certified).
+        int worst = exit_code::kSuccess;
+        const auto rank = [](int code) {
+          return code == exit_code::kCertificateRejected ? 3 : code == exit_code::kNotCertified ? 2 : code == exit_code::kInconclusive ? 1 : 0;
+        };
         for (const auto& certificate : certificates) {
           if (certificates.size() > 1) std::cout << "== " << certificate << "\n";
           const CheckReport r = check_certificate(certificate, options);
@@ -32,10 +37,17 @@ void register_check(CLI::App& app, CommandRunner& runner) {
             std::cout << "; the transcendental assumption is not used\n";
           else
             std::cout << "; ASSUMPTION: " << kTranscendentalAssumption << " (--exact replays with MPFI's proven ones)\n";
-          std::cout << (r.ok() ? "check: passed\n" : "check: FAILED\n");
-          all_ok = all_ok && r.ok();
+          const int code = exit_code_of(r);
+          if (!r.replays())
+            std::cout << "check: REJECTED: the certificate does not replay (see FAILED above); nothing is proven\n";
+          else if (r.verdict == Verdict::kCertified)
+            std::cout << "check: passed: the certificate replays and the gains are CERTIFIED\n";
+          else
+            std::cout << "check: FAILED: the certificate replays, but its verdict is "
+                      << (r.verdict == Verdict::kNotCertified ? "NOT CERTIFIED" : "INCONCLUSIVE") << "\n";
+          if (rank(code) > rank(worst)) worst = code;
         }
-        return all_ok ? exit_code::kSuccess : exit_code::kNotCertified;
+        return worst;
       });
     };
   });

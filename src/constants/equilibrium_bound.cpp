@@ -162,19 +162,22 @@ ConstantProblem detail::equilibrium_problem(const RobotModel& robot) {
   return p;
 }
 
+bool equilibria_may_reach_passive_boundary(const RobotModel& robot, const bnb::Cover& cover) {
+  const bnb::Box p = detail::passive_domain(robot);
+  bool touches = false;
+  bnb::for_each_leaf(cover, [&](const bnb::Box& leaf, double bound) {
+    if (bound == -std::numeric_limits<double>::infinity()) return;  // excluded: holds no equilibrium
+    for (int i = 0; i < robot.n_passive; ++i)
+      touches = touches || leaf[i].lower() <= p[i].lower() || leaf[i].upper() >= p[i].upper();
+  });
+  return touches;
+}
+
 CertifiedConstant k_x(const RobotModel& robot, const ConstantsOptions& options) {
   CertifiedConstant c = detail::solve(constant_problem(robot, "k_x"), options);
   c.note = "max ||x_p|| over equilibria in D (exclusion of boxes where g_p,eff + K_s x_p != 0); "
            "lower: a Krawczyk-proven equilibrium";
-  // Remaining boxes that touch the boundary of P could hold equilibria that leave P.
-  const bnb::Box p = detail::passive_domain(robot);
-  bool touches = false;
-  bnb::for_each_leaf(c.cover, [&](const bnb::Box& leaf, double bound) {
-    if (bound == -std::numeric_limits<double>::infinity()) return;
-    for (int i = 0; i < robot.n_passive; ++i)
-      touches = touches || leaf[i].lower() <= p[i].lower() || leaf[i].upper() >= p[i].upper();
-  });
-  if (touches) {
+  if (equilibria_may_reach_passive_boundary(robot, c.cover)) {
     c.valid = false;
     c.note += "; NOT PROVEN: equilibria may reach the boundary of the passive domain (and beyond "
               "it, where D says nothing): widen the passive ranges";

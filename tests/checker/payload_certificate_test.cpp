@@ -5,6 +5,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <unistd.h>
 
 #include "fbv/certify/certificate.hpp"
@@ -40,7 +41,8 @@ class PayloadCertificate : public ::testing::Test {
     o.max_boxes = 200;
     report_ = compute_constants(robot_, o);
     const auto conditions = evaluate_conditions(condition_constants(report_), gains, *gains.alpha);
-    certificate_ = make_certificate({robot_, gains, report_, *gains.alpha, false, conditions, verdict_of(conditions)}, dir_ / "c.json");
+    certificate_ = nlohmann::json::parse(CertificateFile::to_text(
+        make_certificate({robot_, gains, report_, *gains.alpha, false, conditions, verdict_of(conditions)}, dir_ / "c.json")));
   }
   static void TearDownTestSuite() { fs::remove_all(dir_); }
 
@@ -58,7 +60,7 @@ class PayloadCertificate : public ::testing::Test {
 TEST_F(PayloadCertificate, Replays) {
   const CheckReport r = check(certificate_);
   for (const auto& f : r.failed) ADD_FAILURE() << f;
-  EXPECT_TRUE(r.ok());
+  EXPECT_TRUE(r.replays());
 }
 
 // lambda_max_H is attained at the recorded payload: the double model there, at the witness
@@ -84,11 +86,18 @@ TEST_F(PayloadCertificate, WitnessIsAttainedAtTheRecordedPayload) {
 
 TEST_F(PayloadCertificate, ChangedCandidateFails) {
   nlohmann::json c = certificate_;
-  auto& w = c["constants"]["lambda_max_H"]["witness"];
-  ASSERT_TRUE(w.contains("payload.candidate"));
-  const std::string recorded = w["payload.candidate"];
-  w["payload.candidate"] = recorded == "0x0p+0" ? "0x1p+0" : "0x0p+0";
-  EXPECT_FALSE(check(c).ok());
+  nlohmann::json* w = nullptr;
+  for (auto& k : c["constants"])
+    if (k["name"] == "lambda_max_H") w = &k["witness"];
+  ASSERT_TRUE(w);
+  bool found = false;
+  for (auto& entry : *w)
+    if (entry["name"] == "payload.candidate") {
+      found = true;
+      entry["value"] = entry["value"] == "0x0p+0" ? "0x1p+0" : "0x0p+0";
+    }
+  ASSERT_TRUE(found);
+  EXPECT_FALSE(check(c).replays());
 }
 
 }  // namespace

@@ -1,21 +1,29 @@
-// The certificate checker: replays a certificate without any search. Kept apart from the
-// search code (src/bnb, src/constants) so that what must be trusted stays small.
+// The certificate checker: replays a certificate without any search, and trusts nothing in it
+// but the proof. Kept apart from the search code (src/bnb, src/constants) so that what must be
+// trusted stays small.
 //
-// It re-hashes the inputs, checks that the recorded domain is the model's, that every cover is
-// a complete bisection tree of the constant's domain (so its leaves partition it exactly),
-// re-evaluates every node of every cover with the constant's inclusion function (the same
-// objective the search used: src/constants), checks that the re-derived bound is at least as
-// tight as the claimed one and that the witness attains the claimed other side, and re-derives
-// every inequality in interval arithmetic from the claimed enclosures and the gains file.
-// With `exact`, everything is evaluated with MPFI's proven elementary functions
-// (fbv/checker/mpfi_elementary.hpp) instead of glibc's: the replay then does not rest on
-// kTranscendentalAssumption. A re-derived bound may then miss the claim by a few ulps; within a
-// relative 1e-12 it confirms the claim and the conditions use it (check.cpp, docs/cli.md).
+// From the file it takes the inputs' hashes, each constant's cover (split tree) and witness,
+// and alpha where fbverify chose it. Everything else is recomputed from the model and the gains
+// file and compared with what the file claims: which files the loaders read (the hash table
+// must name exactly those, as regular files), the domain (names, order, bounds), alpha (the
+// gains file's, exactly, when it gives one), each constant's sense, domain and coordinates (from
+// constant_problem), its proven bound (every node of the cover re-evaluated with the
+// constant's inclusion function, each leaf's bound compared), its attained side (the witness,
+// inside the domain, re-evaluated), its validity (k_x: no leaf that may hold an equilibrium
+// touches the passive boundary), every condition and the verdict. Any disagreement fails.
+//
+// With `exact`, sin, cos, tan, exp and log are MPFI's proven functions instead of glibc's
+// (fbv/checker/mpfi_elementary.hpp): the replay then does not rest on kTranscendentalAssumption.
+// Its recomputed numbers may differ from the claimed ones in the last digits (midpoint-dependent
+// steps); within a relative 1e-12 they confirm the claim, and the conditions and the verdict are
+// always derived from the recomputed numbers, never from the file's.
 #pragma once
 
 #include <filesystem>
 #include <string>
 #include <vector>
+
+#include "fbv/certify/conditions.hpp"
 
 namespace fbv {
 
@@ -27,10 +35,16 @@ struct CheckReport {
   std::vector<std::string> passed, failed, not_checked;
   std::string elementary_functions;  // the backend's name (fbv::ElementaryBackend)
   bool elementary_functions_proven = false;
-  bool ok() const { return failed.empty(); }
+  Verdict verdict = Verdict::kInconclusive;  // re-derived; meaningful only when replays()
+  bool replays() const { return failed.empty(); }
 };
 
-// Throws InputError if the certificate cannot be read or is not a certificate.
+// Throws InputError (exit 3) if the file is not a readable certificate of this format.
 CheckReport check_certificate(const std::filesystem::path& certificate, const CheckOptions& options = {});
+
+// What a CI gate acts on: 0 only if the certificate replays and its re-derived verdict is
+// certified; 1 not certified, 2 inconclusive; exit_code::kCertificateRejected if it does not
+// replay.
+int exit_code_of(const CheckReport& report);
 
 }  // namespace fbv

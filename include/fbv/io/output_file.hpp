@@ -1,0 +1,16 @@
+// Writing an output file (certificate, report, figure, JSON), the one way every writer takes:
+// the text goes to a temporary file beside the target, which is then renamed over it, so a
+// failure leaves no partial file; every failure is an InputError naming the path and what to do
+// (a missing folder, no permission, a full disk), never a silent success.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace fbv {
+
+// `what` names the file's role in messages ("certificate", "report", ...).
+void write_output_file(const std::filesystem::path& file, std::string_view text, const std::string& what);
+
+}  // namespace fbv
