@@ -14,6 +14,7 @@
 #include "fbv/exit_codes.hpp"
 #include "fbv/io/constants_json.hpp"
 #include "fbv/io/input_error.hpp"
+#include "fbv/io/output_file.hpp"
 #include "fbv/report/report.hpp"
 #include "fbv/version.hpp"
 
@@ -24,6 +25,7 @@ struct CertifyArgs {
   std::string gains, model, json_out, cert, report, junit;
   SearchArgs search{.time_limit = 30};
   bool json = false;
+  bool assume_integral = false;
   bool max_payload = false, sweep_domain = false;
   double tolerance = 0;  // of the sweeps; 0: 1% of the range searched
   double sweep_max = 1;  // --sweep-domain searches s in (0, sweep_max]
@@ -95,8 +97,14 @@ void print_screen(Verdict verdict, double alpha, bool chosen, const std::vector<
   std::cout << "\nValues are the conservative sides of certified enclosures (margin > 0 proves the condition).\n";
 }
 
-// The report files' formats are checked before the search, not after it.
+// The output files' formats and folders are checked before the search, not after it.
 void check_report_names(const CertifyArgs& a) {
+  for (const std::string& file : {a.json_out, a.cert, a.report, a.junit}) {
+    if (file.empty()) continue;
+    const std::filesystem::path folder = std::filesystem::path(file).parent_path();
+    if (!folder.empty() && !std::filesystem::is_directory(folder))
+      throw InputError({file}, "cannot write here: the folder " + folder.string() + " does not exist; create it first");
+  }
   if (!a.report.empty() && report::format_of(a.report) == report::Format::kJunit)
     throw InputError({a.report}, "--report writes .md or .html; use --junit for JUnit XML");
   if (!a.junit.empty() && report::format_of(a.junit) != report::Format::kJunit)
@@ -156,20 +164,18 @@ int certify(const CertifyArgs& a) {
   check_report_names(a);
   const std::filesystem::path model_path = model_of_gains(a.gains, a.model);
   const RobotModel robot = load_robot_model(model_path);
-  const Gains gains = load_gains(a.gains, robot);
+  const Gains gains = load_gains(a.gains, robot, {.assume_integral = a.assume_integral});
   if (robot.n_passive == 0)
     throw InputError({model_path.string()}, "the model has no passive coordinates: conditions (48)-(50) need a suspension");
   if (a.max_payload || a.sweep_domain) return sweep(robot, gains, a);
   const GainsVerdict o = certify_gains(robot, gains, options_of(a));
   const nlohmann::json j = result_json(o, gains, robot, a);
-  if (!a.json_out.empty()) std::ofstream(a.json_out) << j.dump(2) << "\n";
+  if (!a.json_out.empty()) write_output_file(a.json_out, j.dump(2) + "\n", "JSON result");
   for (const auto& file : {a.report, a.junit})
     if (!file.empty()) report::write_report(file, report::result_from_json(j, "the result"));
   if (!a.cert.empty())
-    std::ofstream(a.cert) << make_certificate({robot, gains, o.report, o.alpha_enclosure, o.alpha_chosen, o.conditions, o.verdict},
-                                              a.cert)
-                                 .dump(1)
-                          << "\n";
+    CertificateFile::write(
+        make_certificate({robot, gains, o.report, o.alpha_enclosure, o.alpha_chosen, o.conditions, o.verdict}, a.cert), a.cert);
   if (a.json)
     std::cout << j.dump(2) << "\n";
   else
@@ -192,6 +198,8 @@ void add_certify_options(CLI::App* cmd) {
   cmd->add_option("--report", g_args.report, "write a report: FILE.md (Markdown) or FILE.html (one self-contained page)");
   cmd->add_option("--junit", g_args.junit, "write the conditions as JUnit XML test cases (FILE.xml) for CI");
   cmd->add_flag("--json", g_args.json, "JSON output");
+  cmd->add_flag("--assume-integral", g_args.assume_integral,
+                "where a ROS file clamps the integral term to 0 (a PD runs), certify the PID of its `i:` values instead");
   cmd->add_flag("--max-payload", g_args.max_payload, "largest payload mass upper end that certifies (bisection)");
   cmd->add_flag("--sweep-domain", g_args.sweep_domain, "largest scale of the passive box that certifies (bisection)");
   cmd->add_option("--tolerance", g_args.tolerance, "bisection tolerance of the sweeps (default: 1% of the range)")
