@@ -1,6 +1,7 @@
 #include "fbv/certify/conditions.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <cmath>
 #include <limits>
@@ -125,6 +126,11 @@ std::vector<ConditionResult> evaluate_conditions(const ConditionConstants& c, co
 
   ConditionResult c45 = make("45", "K_P, K_I, K_D positive definite (lambda_min > 0)", min(min(kp, ki), kd), Interval(0.0), {});
   c45.advice = "every gain matrix must be symmetric positive definite, K_I included";
+  if (!g.integral_off.empty())
+    c45.advice = fmt::format("the controller clamps the integral term of {} to 0 (no `i_clamp`): it runs a PD, which (45) "
+                             "excludes; set `i_clamp` to the largest integral torque allowed, or pass --assume-integral for "
+                             "the verdict on the PID that `i:` describes",
+                             fmt::join(g.integral_off, ", "));
   out.push_back(c45);
 
   const IntervalMatrixX reduced = g.K_P - g.K_I / alpha;

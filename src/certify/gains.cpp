@@ -539,17 +539,28 @@ std::optional<std::pair<Interval, Interval>> integral_clamp(const Context& c, co
   return std::pair{lo ? -abs(value(lo, "i_clamp_min")) : -c0, hi ? abs(value(hi, "i_clamp_max")) : c0};
 }
 
-void lint_integral_clamp(Context& c, const Dialect& d, const JointGains& e, const Interval& i) {
-  if (i == Interval(0.0)) return;  // no integral action to lose
+// What the verdict is about when the integral term is clamped to 0: the PD that runs, or (with
+// --assume-integral) the PID that `i:` describes.
+std::string integral_off_consequence(const GainsOptions& o, const std::string& joint) {
+  return o.assume_integral ? "; --assume-integral: the verdict is on the PID of `i:` as if it were not clamped"
+                           : "; the verdict is on that controller (K_I = 0 for " + joint +
+                                 ", which (45) excludes); --assume-integral gives the verdict on the PID of `i:` instead";
+}
+
+// Lints the clamp of one joint's integral term; true when it is clamped to 0 (or may be: ROS 2
+// releases disagree on the default), so that the joint runs a PD.
+bool lint_integral_clamp(Context& c, const Dialect& d, const JointGains& e, const Interval& i, const GainsOptions& o) {
+  if (i == Interval(0.0)) return false;  // no integral action to lose
   const YAML::Node at = e.pid["i"];
   const auto clamp = integral_clamp(c, d, e.pid);
   if (!clamp) {
     c.add(at, Severity::kWarning,
           "no integral clamp is given for " + e.joint +
               ": on ROS 2 Humble and Iron (`i_clamp`, default 0.0) the integral term is clamped to 0, so " +
-              e.joint + " runs a PD, not the certified PID; later releases (`i_clamp_min`/`i_clamp_max`, default "
-              "-inf/inf) leave it unclamped. State the clamp for the release that runs");
-    return;
+              e.joint + " runs a PD, not the PID; later releases (`i_clamp_min`/`i_clamp_max`, default "
+              "-inf/inf) leave it unclamped. State the clamp for the release that runs" +
+              integral_off_consequence(o, e.joint));
+    return true;
   }
   const auto& [lo, hi] = *clamp;
   const std::string bounds = "[" + show(lo) + ", " + show(hi) + "]";
@@ -559,8 +570,11 @@ void lint_integral_clamp(Context& c, const Dialect& d, const JointGains& e, cons
     c.add(at, Severity::kWarning,
           "the integral term of " + e.joint + " is clamped to [0, 0]" +
               (none_given ? " (`i_clamp` is not set and control_toolbox defaults it to 0)" : "") +
-              ": integral action is off and " + e.joint + " runs a PD, not the certified PID" + fix);
-  } else if (hi.upper() <= 0.0 || lo.lower() >= 0.0) {
+              ": integral action is off and " + e.joint + " runs a PD, not the PID" + fix +
+              integral_off_consequence(o, e.joint));
+    return true;
+  }
+  if (hi.upper() <= 0.0 || lo.lower() >= 0.0) {
     c.add(at, Severity::kWarning,
           "the integral term of " + e.joint + " is clamped to " + bounds +
               ": it can push one way only, so " + e.joint + " does not run the certified PID" + fix);
@@ -570,6 +584,7 @@ void lint_integral_clamp(Context& c, const Dialect& d, const JointGains& e, cons
               ": a saturation the theorem does not model; the certificate describes this controller only while "
               "the integral torque stays inside");
   }
+  return false;
 }
 
 struct JointPid {
@@ -577,7 +592,7 @@ struct JointPid {
   std::array<YAML::Node, 3> at;   // where each is written (the PID map when it is not)
 };
 
-JointPid read_pid(Context& c, const Dialect& d, const JointGains& e) {
+JointPid read_pid(Context& c, const Dialect& d, const JointGains& e, const GainsOptions& o, bool& integral_off) {
   if (!e.pid || e.pid.IsNull())
     throw c.in.error(e.where, fmt::format("controller `{}` gives no PID gains for {}: {}", e.controller->name,
                                           e.joint, fmt::format(fmt::runtime(d.how_to_add), e.joint)));
@@ -615,11 +630,11 @@ JointPid read_pid(Context& c, const Dialect& d, const JointGains& e) {
       c.add(e.pid, Severity::kWarning, fmt::format("no `{}:` for {}: ROS uses 0", kPidKeys[g], e.joint));
     }
   }
-  lint_integral_clamp(c, d, e, r.gain[1]);
+  integral_off = lint_integral_clamp(c, d, e, r.gain[1], o);
   return r;
 }
 
-Gains read_ros(Context& c) {
+Gains read_ros(Context& c, const GainsOptions& o) {
   RosFile f;
   collect(c, c.in.root(), "", f);
   if (!f.ros1.empty() && (!f.ros2.empty() || !f.ros2_types.empty()))
@@ -672,7 +687,13 @@ Gains read_ros(Context& c) {
   for (auto* m : matrices) *m = IntervalMatrixX::Constant(c.n(), c.n(), Interval(0.0));
   std::vector<JointPid> pids;
   for (int k = 0; k < c.n(); ++k) {
-    pids.push_back(read_pid(c, d, *of_joint[k]));
+    bool integral_off = false;
+    pids.push_back(read_pid(c, d, *of_joint[k], o, integral_off));
+    // The controller that runs: no integral action where it is clamped to 0.
+    if (integral_off && !o.assume_integral) {
+      pids[k].gain[1] = Interval(0.0);
+      g.integral_off.push_back(of_joint[k]->joint);
+    }
     for (std::size_t m = 0; m < matrices.size(); ++m) (*matrices[m])(k, k) = pids[k].gain[m];
   }
   for (std::size_t m = 0; m < matrices.size(); ++m) {
@@ -696,11 +717,12 @@ std::optional<std::filesystem::path> model_path_of_gains(const std::filesystem::
   return in.relative_path(m);
 }
 
-Gains load_gains(const std::filesystem::path& gains_file, const RobotModel& model) {
+Gains load_gains(const std::filesystem::path& gains_file, const RobotModel& model, const GainsOptions& options) {
   RoundingScope rounding;
   Context c(gains_file, model);
   c.in.require_map(c.in.root(), "a gains file");
-  Gains g = is_fbverify_file(c.in.root()) ? read_fbverify(c) : read_ros(c);
+  Gains g = is_fbverify_file(c.in.root()) ? read_fbverify(c) : read_ros(c, options);
+  g.assume_integral = options.assume_integral;
   g.file = gains_file;
   g.lint = std::move(c.lint);
   return g;

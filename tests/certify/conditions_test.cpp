@@ -103,6 +103,19 @@ TEST(Conditions, NonPositiveDefiniteIntegralGainViolates45) {
   EXPECT_EQ(find(rs, "45").truth, Truth::kViolated);
 }
 
+// A ROS file without `i_clamp` runs a PD: the verdict is not certified under (45), and the
+// advice names the clamp (not "certified" with a warning underneath).
+TEST(Conditions, ClampedIntegralIsNotCertifiedUnder45WithTheClampAsReason) {
+  Gains pd = scalar_gains(85, 0, 16);
+  pd.integral_off = {"Joint_1", "Joint_2", "Joint_3"};
+  const auto rs = evaluate_conditions(point_constants(), pd, Interval(0.5));
+  EXPECT_EQ(find(rs, "45").truth, Truth::kViolated);
+  EXPECT_EQ(verdict_of(rs), Verdict::kNotCertified);
+  EXPECT_NE(find(rs, "45").advice.find("clamps the integral term of Joint_1, Joint_2, Joint_3 to 0"), std::string::npos)
+      << find(rs, "45").advice;
+  EXPECT_NE(find(rs, "45").advice.find("--assume-integral"), std::string::npos);
+}
+
 TEST(Conditions, PrintedForm46IsReportedButDoesNotDecide) {
   const auto rs = evaluate_conditions(point_constants(), scalar_gains(85, 25, 16), Interval(0.5));
   EXPECT_FALSE(find(rs, "46-printed").decides);

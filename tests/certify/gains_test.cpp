@@ -132,7 +132,7 @@ TEST(FbverifyGains, MissingModelIsForTheCallerToDecide) {
   const Gains g = fbv::load_gains(file, planar());
   EXPECT_FALSE(g.alpha);
   EXPECT_TRUE(diagonal(g.K_P, "10"));
-  EXPECT_FALSE(fbv::model_path_of_gains(data("authors_ros1_joints.yaml")));
+  EXPECT_FALSE(fbv::model_path_of_gains(source_dir() / "models/rover/authors_ros1_joints.yaml"));
 }
 
 TEST(FbverifyGains, NotesAModelOtherThanTheOneCertified) {
@@ -228,12 +228,12 @@ TEST(FbverifyGains, MatricesThatAreNotPositiveDefiniteLoadWithAWarning) {
 // ---- ROS 1 -----------------------------------------------------------------------------
 
 TEST(Ros1Gains, AuthorsFileLoadsForTheLockedWristModel) {
-  const Gains g = fbv::load_gains(data("authors_ros1_joints.yaml"), rover());
+  const Gains g = fbv::load_gains(source_dir() / "models/rover/authors_ros1_joints.yaml", rover());
   EXPECT_EQ(g.format, "ros1");
   EXPECT_FALSE(g.alpha);
   ASSERT_EQ(g.K_P.rows(), 3);
   EXPECT_TRUE(diagonal(g.K_P, "70.369"));
-  EXPECT_TRUE(diagonal(g.K_I, "25"));
+  EXPECT_TRUE(diagonal(g.K_I, "0"));  // the PD that runs (IntegralClampedToZeroIsThePdThatRuns)
   EXPECT_TRUE(diagonal(g.K_D, "13"));
   // No i_clamp: control_toolbox clamps the integral term to [0, 0], the arm runs a PD.
   for (const auto& [joint, line] : {std::pair{"Joint_1", 74}, {"Joint_2", 78}, {"Joint_3", 82}})
@@ -245,8 +245,24 @@ TEST(Ros1Gains, AuthorsFileLoadsForTheLockedWristModel) {
   EXPECT_EQ(g.lint.size(), 20u) << all_lint(g);
 }
 
+// The controller that runs: without `i_clamp` control_toolbox clamps the integral term to 0, so
+// the file configures a PD; K_I is 0 on those joints unless --assume-integral asks for the PID
+// of the `i:` values.
+TEST(Ros1Gains, IntegralClampedToZeroIsThePdThatRuns) {
+  const fs::path file = source_dir() / "models/rover/authors_ros1_joints.yaml";
+  const Gains pd = fbv::load_gains(file, rover());
+  EXPECT_EQ(pd.integral_off, (std::vector<std::string>{"Joint_1", "Joint_2", "Joint_3"}));
+  EXPECT_TRUE(diagonal(pd.K_I, "0"));
+  expect_finding(pd, Severity::kWarning, "the verdict is on that controller (K_I = 0 for Joint_1, which (45) excludes)", 74);
+  const Gains pid = fbv::load_gains(file, rover(), {.assume_integral = true});
+  EXPECT_TRUE(pid.integral_off.empty());
+  EXPECT_TRUE(pid.assume_integral);
+  EXPECT_TRUE(diagonal(pid.K_I, "25"));
+  expect_finding(pid, Severity::kWarning, "--assume-integral: the verdict is on the PID of `i:`", 74);
+}
+
 TEST(Ros1Gains, AuthorsFileRefusedWhenTheWristIsActive) {
-  expect_refused(data("authors_ros1_joints.yaml"), rover_wrist(), 84,
+  expect_refused(source_dir() / "models/rover/authors_ros1_joints.yaml", rover_wrist(), 84,
                  "controller `joint4_velocity_controller` drives active joint Joint_4 but is a "
                  "velocity_controllers/JointVelocityController");
 }

@@ -1,4 +1,4 @@
-// The paper's stability conditions (45)-(50), in the sound forms of shared/notes/METHOD.md,
+// The paper's stability conditions (45)-(50), in the sound forms of docs/method.md,
 // evaluated in interval arithmetic on certified constant enclosures. Each condition is written
 // as margin = lhs - rhs > 0 and its interval decides it:
 //   holds      margin.lower > 0            (for every value the constants can take)

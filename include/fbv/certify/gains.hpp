@@ -47,6 +47,17 @@ struct Gains {
   std::optional<Interval> alpha;      // absent: fbverify searches the valid alpha range
   IntervalMatrixX K_P, K_I, K_D;      // n_active x n_active, symmetric, in model active order
   std::vector<LintFinding> lint;
+  // Active joints whose integral term the controller clamps to 0 (a ROS file without
+  // `i_clamp`): they run a PD, so K_I is 0 on them, which (45) excludes. Empty with
+  // assume_integral, which keeps the `i:` values (the PID the file would run unclamped).
+  std::vector<std::string> integral_off;
+  bool assume_integral = false;
+};
+
+struct GainsOptions {
+  // Certify the PID that the `i:` values describe even where the file clamps the integral
+  // term to 0 (`--assume-integral`); the default is the controller that runs.
+  bool assume_integral = false;
 };
 
 // The `model:` path of an fbverify gains file, resolved relative to the gains file; nullopt
@@ -58,6 +69,6 @@ std::optional<std::filesystem::path> model_path_of_gains(const std::filesystem::
 // YAML, unknown keys or format, wrong sizes, non-symmetric matrices, NaN/non-finite numbers,
 // active joints without gains or with two controllers, controllers of active joints that are not
 // position PIDs commanding effort. Matrices that are not positive definite load with a warning.
-Gains load_gains(const std::filesystem::path& gains_file, const RobotModel& model);
+Gains load_gains(const std::filesystem::path& gains_file, const RobotModel& model, const GainsOptions& options = {});
 
 }  // namespace fbv
