@@ -8,11 +8,11 @@
 #   --check  regenerate into a temporary file and fail (exit 1, with a diff) if it differs from
 #            the committed docs/paper-reproduction.md
 # Every run uses a box budget (--time-limit 0 --max-boxes N), so the document is the same on any
-# machine and under any load. Needs jq, a configured build directory and the original authors'
-# data (shared/models/rover/ beside the repository).
+# machine and under any load. Needs jq and a configured build directory; the original authors'
+# data are models/rover/authors_*.
 #
 # Environment: BUILD_DIR [build] (fbverify is built there; the JSON results are kept in
-# BUILD_DIR/paper-reproduction/), SHARED_DIR [../shared], REUSE [0] (1: only render, from the
+# BUILD_DIR/paper-reproduction/), REUSE [0] (1: only render, from the
 # kept JSON results).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -25,7 +25,6 @@ case "${1:-}" in
 esac
 
 BUILD_DIR=${BUILD_DIR:-build}
-SHARED_DIR=${SHARED_DIR:-../shared}
 REUSE=${REUSE:-0}
 OUT=docs/paper-reproduction.md
 VALUES=scripts/paper-values.json
@@ -35,10 +34,10 @@ PLANAR_BOXES=5000
 ROVER_BOXES=2000
 PAYLOAD_TOLERANCE=0.1   # kg
 DOMAIN_TOLERANCE=0.25   # passive-box scale
-ros_file="$SHARED_DIR/models/rover/authors_ros1_joints.yaml"
-authors_csv="$SHARED_DIR/models/rover/authors_constants.csv"
+ros_file="models/rover/authors_ros1_joints.yaml"
+authors_csv="models/rover/authors_constants.csv"
 for file in "$ros_file" "$authors_csv"; do
-  [ -f "$file" ] || { echo "paper-reproduction: $file not found (set SHARED_DIR)" >&2; exit 3; }
+  [ -f "$file" ] || { echo "paper-reproduction: $file not found" >&2; exit 3; }
 done
 
 fbv="$BUILD_DIR/fbverify"
@@ -65,7 +64,7 @@ rover_budget=(--time-limit 0 --max-boxes "$ROVER_BOXES")
 
 # Constants that no certification computes (the six of (45)-(50) come with the certifications).
 fbv_json constants-planar constants models/planar/model.yaml --only k_C --only k_B "${planar_budget[@]}"
-# The authors computed their constants with the wrist active (METHOD.md, "The two case studies").
+# The authors computed their constants with the wrist active (docs/method.md, "The two case studies").
 fbv_json constants-rover-wrist constants models/rover/model-wrist.yaml "${rover_budget[@]}"
 # `info` has no JSON: its total mass as a constant.
 [ "$REUSE" = 1 ] || "$fbv" info models/rover/model-wrist.yaml |

@@ -10,7 +10,7 @@
 #   STARTS      [100]             multi-start Nelder-Mead starts
 #   SEED        [20240601]        seed of the multi-start and random sampling
 #   THREADS     [1]               fbverify's worker threads (1: same CPU as the single-threaded samplers)
-#   AUTHORS_CSV [../shared/models/rover/authors_constants.csv]  the authors' rover constants
+#   AUTHORS_CSV [models/rover/authors_constants.csv]  the authors' rover constants
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -19,7 +19,7 @@ TIME_LIMIT=${TIME_LIMIT:-30}
 STARTS=${STARTS:-100}
 SEED=${SEED:-20240601}
 THREADS=${THREADS:-1}
-AUTHORS_CSV=${AUTHORS_CSV:-../shared/models/rover/authors_constants.csv}
+AUTHORS_CSV=${AUTHORS_CSV:-models/rover/authors_constants.csv}
 OUT=benchmarks/results/sampling.md
 
 cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DFBV_BUILD_TESTS=OFF >/dev/null

@@ -70,7 +70,7 @@ MuJoCo's mass matrix and bias forces equal fbverify's to 1e-9 at random states).
   force (`qfrc_applied`).
 - **Suspension** (7), on the passive coordinates measured from the preloaded rest position:
   τ_p = −K_s(x_p)x_p − B_s(x_p)ẋ_p + w, where w is the constant weight the spring preload cancels
-  (METHOD.md, "Preload"). Its equilibria are those of (32), g_p,eff(x_p*) = −K_s(x_p*)x_p*; the
+  (docs/method.md, "Preload"). Its equilibria are those of (32), g_p,eff(x_p*) = −K_s(x_p*)x_p*; the
   paper's x̃_p is x_p − x_p*.
 - **Controller** (6) in the form the paper analyses, (8)–(9), with x̃ = x − x_d:
   τ_a = −(K_P − K_I/α)x̃_a − K_D ẋ_a + K_I â, dâ/dt = −x̃_a − ẋ_a/α. This is

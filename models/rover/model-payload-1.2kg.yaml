@@ -1,5 +1,5 @@
 # The rover of model-small-passive.yaml with the original authors' 1.2 kg-payload variant of the
-# wrist link: their Link_4 inertial data (shared/notes/METHOD.md, "The two case studies") REPLACES
+# wrist link: their Link_4 inertial data (docs/method.md, "The two case studies") REPLACES
 # the URDF's (a link_override, not a payload: the authors gave the loaded link, not the load;
 # their data imply a payload inertia that is not positive semi-definite, so it cannot be written
 # as a physical payload added to the URDF's Link_4).
@@ -17,7 +17,7 @@ locked: {Joint_4: 0}
 
 gravity: [0, 0, -9.81]
 # The springs are pre-compressed to carry the static weight: z is measured from that rest
-# position, so the constant weight term of g along z is removed (METHOD.md, "Preload").
+# position, so the constant weight term of g along z is removed (docs/method.md, "Preload").
 preload: {cancel_weight: [z]}
 
 suspension:

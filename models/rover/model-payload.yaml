@@ -14,7 +14,7 @@ locked: {Joint_4: 0}
 
 gravity: [0, 0, -9.81]
 # The springs are pre-compressed to carry the static weight: z is measured from that rest
-# position, so the constant weight term of g along z is removed (METHOD.md, "Preload").
+# position, so the constant weight term of g along z is removed (docs/method.md, "Preload").
 preload: {cancel_weight: [z]}
 
 suspension:

@@ -14,7 +14,7 @@ active: [Joint_1, Joint_2, Joint_3, Joint_4]   # ranges from the URDF limits
 
 gravity: [0, 0, -9.81]
 # The springs are pre-compressed to carry the static weight: z is measured from that rest
-# position, so the constant weight term of g along z is removed (METHOD.md, "Preload").
+# position, so the constant weight term of g along z is removed (docs/method.md, "Preload").
 preload: {cancel_weight: [z]}
 
 suspension:

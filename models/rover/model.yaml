@@ -1,6 +1,6 @@
 # The paper's Section VI rover (Begin, Poon, Hunter, RA-L 2021): an 8-legged tracked
 # agricultural rover with a 4-joint arm; the case study locks the wrist (Joint_4).
-# URDF and suspension are the original authors' data (copied from shared/models/rover/).
+# URDF and suspension are the original authors' data (unchanged).
 urdf: robot_controlsim_v3.urdf
 
 # Virtual joints above the URDF root link (link_chassis), outer to inner: the chassis moves
@@ -15,7 +15,7 @@ locked: {Joint_4: 0}
 
 gravity: [0, 0, -9.81]
 # The springs are pre-compressed to carry the static weight: z is measured from that rest
-# position, so the constant weight term of g along z is removed (METHOD.md, "Preload").
+# position, so the constant weight term of g along z is removed (docs/method.md, "Preload").
 preload: {cancel_weight: [z]}
 
 suspension:

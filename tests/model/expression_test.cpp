@@ -334,9 +334,7 @@ std::filesystem::path rover_file() {
       std::filesystem::path(__FILE__).parent_path().parent_path().parent_path()};
   if (const char* dir = std::getenv("FBV_SOURCE_DIR")) roots.insert(roots.begin(), dir);
   for (const auto& root : roots)
-    for (const auto& candidate : {root / "models/rover/suspension_8legs.yaml",
-                                  root / "../shared/models/rover/suspension_8legs.yaml"})
-      if (std::filesystem::exists(candidate)) return candidate;
+    if (std::filesystem::exists(root / "models/rover/suspension_8legs.yaml")) return root / "models/rover/suspension_8legs.yaml";
   return {};
 }
 

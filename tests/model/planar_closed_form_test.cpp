@@ -1,6 +1,6 @@
 // The shipped planar model (models/planar) against the paper's Appendix I closed forms, built
 // from the Table I values: H, raw and effective g, dg/dx, C(x,xd)xd (with erratum 1 of
-// METHOD.md: C_42 = C_43 = a_10 sin(q_B)(qd_R + qd_A)), K_s and B_s at random states of the
+// docs/method.md: C_42 = C_43 = a_10 sin(q_B)(qd_R + qd_A)), K_s and B_s at random states of the
 // domain. The URDF-derived dynamics and the hand-derived formulas are independent, so agreement
 // checks the model file, the loader and the dynamics at once.
 #include <gtest/gtest.h>

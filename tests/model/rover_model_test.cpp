@@ -66,7 +66,7 @@ TEST(RoverModel, DoubleDynamicsLieInPointIntervalEnclosures) {
 TEST(RoverModel, DataFilesAreTheAuthorsUnchanged) {
   const auto shared = source_dir() / ".." / "shared" / "models" / "rover";
   if (!std::filesystem::exists(shared)) GTEST_SKIP() << shared << " is not present";
-  for (const char* file : {"robot_controlsim_v3.urdf", "suspension_8legs.yaml"}) {
+  for (const char* file : {"robot_controlsim_v3.urdf", "suspension_8legs.yaml", "authors_ros1_joints.yaml", "authors_constants.csv"}) {
     const std::string ours = contents(shipped_model("rover") / file), theirs = contents(shared / file);
     EXPECT_FALSE(ours.empty()) << file;
     EXPECT_TRUE(ours == theirs) << file << " differs from " << shared / file;

@@ -74,7 +74,7 @@ struct RobotModel {
   std::optional<Payload> payload;               // included in `rigid` and total_mass
   Interval total_mass;
 
-  // Coordinates whose constant weight term the spring preload cancels (METHOD.md, "Preload"):
+  // Coordinates whose constant weight term the spring preload cancels (docs/method.md, "Preload"):
   // for a translational passive coordinate that moves the whole system, dP_g/dx_i is the
   // constant total weight along its axis; the preload removes exactly that constant.
   std::vector<int> weight_cancelled;
