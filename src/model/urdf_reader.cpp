@@ -5,8 +5,11 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Eigenvalues>
-#include <fstream>
+#include <algorithm>
+#include <cctype>
+#include <set>
 #include <sstream>
+#include <string_view>
 
 #include "fbv/io/input_error.hpp"
 #include "fbv/io/input_file.hpp"
@@ -29,6 +32,97 @@ class ScopedOutput {
   explicit ScopedOutput(console_bridge::OutputHandler* h) { console_bridge::useOutputHandler(h); }
   ~ScopedOutput() { console_bridge::restorePreviousOutputHandler(); }
 };
+
+// TinyXML 2.6.2, which parses the file twice (here, then inside urdfdom), recurses once per
+// nesting level when it parses and again when it frees the tree (about 220 bytes of stack a
+// level: 40,000 nested elements overflow an 8 MiB stack), and each element's Parse walks up to
+// the document (TiXmlNode::GetDocument), so the time grows with the square of the depth; an
+// element's attributes are checked for duplicates one against all. A URDF nests a handful of
+// levels and an element has a few attributes, so the text is scanned for both before TinyXML
+// sees it. The scan must never see less nesting than TinyXML will: where its reading could
+// differ from TinyXML's (an XML declaration whose quotes TinyXML might pair differently), the
+// file is refused rather than trusted.
+constexpr int kMaxXmlDepth = 100;
+constexpr int kMaxXmlAttributes = 100;
+// urdfdom recurses once per link of a chain (it overflows at ~200,000) and fbverify's loader
+// walks the tree: a cap far above any real robot (the rover's URDF has 5 links) keeps both cheap.
+constexpr std::size_t kMaxUrdfLinks = 10000;
+
+int line_at(std::string_view text, std::size_t at) {
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+}
+
+// TinyXML's IsAlpha for UTF-8 input: an element starts with '<' and one of these.
+bool starts_element_name(unsigned char c) { return std::isalpha(c) || c == '_' || c >= 127; }
+
+bool is_xml_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+
+// TinyXML reads `<?xml ... >` (any case, any position) as a declaration and opens a quoted value
+// only after `=`; the scan ends it at its first '>'. Both agree when the last quote of each kind
+// before that '>' does not follow an `=`: then every value TinyXML opens closes before it.
+bool declaration_reads_alike(std::string_view decl) {
+  for (const char quote : {'"', '\''}) {
+    const std::size_t last = decl.find_last_of(quote);
+    if (last == std::string_view::npos) continue;
+    std::size_t k = last;
+    while (k > 0 && is_xml_space(decl[k - 1])) --k;
+    if (k > 0 && decl[k - 1] == '=') return false;
+  }
+  return true;
+}
+
+void check_xml_shape(std::string_view text, const std::string& file) {
+  const auto fail = [&](std::size_t at, const std::string& message) {
+    return InputError({file, line_at(text, at)}, message);
+  };
+  int depth = 0;
+  std::size_t i = 0;
+  const auto skip_past = [&](std::string_view end) {
+    const std::size_t at = text.find(end, i);
+    i = at == std::string_view::npos ? text.size() : at + end.size();
+  };
+  while ((i = text.find('<', i)) != std::string_view::npos) {
+    const std::size_t start = i;
+    const std::string_view rest = text.substr(i);
+    const auto starts_with_nocase = [&](std::string_view prefix) {
+      return rest.size() >= prefix.size() &&
+             std::equal(prefix.begin(), prefix.end(), rest.begin(),
+                        [](char a, char b) { return std::tolower(static_cast<unsigned char>(a)) == std::tolower(static_cast<unsigned char>(b)); });
+    };
+    if (rest.starts_with("<!--")) {
+      skip_past("-->");
+    } else if (rest.starts_with("<![CDATA[")) {
+      skip_past("]]>");
+    } else if (rest.starts_with("</")) {
+      // At the top level TinyXML ignores an end tag: the scan never goes below zero.
+      depth = std::max(depth - 1, 0);
+      skip_past(">");
+    } else if (rest.size() < 2 || !starts_element_name(static_cast<unsigned char>(rest[1]))) {
+      skip_past(">");  // <!DOCTYPE ...>, <?...?> and anything TinyXML keeps as "unknown"
+      if (starts_with_nocase("<?xml") && !declaration_reads_alike(text.substr(start, i - start)))
+        throw fail(start, "malformed XML declaration `<?xml ...?>`: quote its values as version=\"1.0\"");
+    } else {
+      // A start tag: its attribute values may hold '>' (quoted); it is empty when "/>" ends it.
+      int attributes = 0;
+      char previous = 0;
+      for (++i; i < text.size() && text[i] != '>'; previous = text[i++]) {
+        if (text[i] == '"' || text[i] == '\'') {
+          const std::size_t close = text.find(text[i], i + 1);
+          if (close == std::string_view::npos) return;  // TinyXML stops at the unclosed value
+          i = close;
+        } else if (text[i] == '=' && ++attributes > kMaxXmlAttributes) {
+          throw fail(start, "an element with more than " + std::to_string(kMaxXmlAttributes) +
+                                " attributes: a URDF element has a few; this is not a URDF");
+        }
+      }
+      ++i;
+      if (previous != '/' && ++depth > kMaxXmlDepth)
+        throw fail(start, "elements nested more than " + std::to_string(kMaxXmlDepth) +
+                              " deep: a URDF nests a handful of levels (robot, link, inertial, origin); "
+                              "this is not a URDF");
+    }
+  }
+}
 
 struct XmlContext {
   std::string file;
@@ -170,15 +264,91 @@ const UrdfJoint* UrdfRobot::joint(const std::string& name) const {
 
 std::vector<const UrdfJoint*> UrdfRobot::children_of(const std::string& link) const {
   std::vector<const UrdfJoint*> r;
-  for (const auto& j : joints)
-    if (j.parent == link) r.push_back(&j);
+  if (const auto it = children.find(link); it != children.end())
+    for (const std::size_t k : it->second) r.push_back(&joints[k]);
   return r;
 }
+
+namespace {
+
+std::string name_of(const TiXmlElement* e) { return e->Attribute("name") ? e->Attribute("name") : ""; }
+
+// The link a joint's <parent> or <child> names, which must be a declared link.
+std::string joint_link(const XmlContext& ctx, const TiXmlElement* joint, const char* role,
+                       const std::map<std::string, UrdfLink>& links) {
+  const TiXmlElement* e = joint->FirstChildElement(role);
+  const char* link = e ? e->Attribute("link") : nullptr;
+  if (!link)
+    throw InputError(ctx.at(joint, "joint " + name_of(joint)),
+                     std::string("no <") + role + " link=\"...\"/>: every joint connects a parent link to a child link");
+  if (!links.count(link))
+    throw InputError(ctx.at(e, "joint " + name_of(joint)),
+                     std::string("the ") + role + " link '" + link + "' is not declared: add <link name=\"" + link +
+                         "\"> or name an existing link");
+  return link;
+}
+
+// The joints must make the links one tree (urdfdom checks only that one link has no parent:
+// a joint from a link to itself, or a cycle away from the root, passes it and leaves links and
+// joints out of its tree, which the loader then never attached). Returns the root link.
+std::string check_tree(const XmlContext& ctx, const UrdfRobot& robot, const std::vector<const TiXmlElement*>& joint_elements) {
+  std::map<std::string, std::size_t> parent_joint;  // link -> the joint it is the child of
+  for (std::size_t k = 0; k < robot.joints.size(); ++k) {
+    const UrdfJoint& j = robot.joints[k];
+    if (j.parent == j.child)
+      throw InputError(ctx.at(joint_elements[k], "joint " + j.name),
+                       "the parent and the child are both link '" + j.child + "': a joint connects two links");
+    const auto [it, first] = parent_joint.emplace(j.child, k);
+    if (!first)
+      throw InputError(ctx.at(joint_elements[k], "joint " + j.name),
+                       "link '" + j.child + "' is already the child of joint '" + robot.joints[it->second].name +
+                           "' (line " + std::to_string(robot.joints[it->second].line) +
+                           "): a link has one parent joint (URDF describes a tree, not a closed chain)");
+  }
+  std::vector<const UrdfLink*> roots;
+  for (const auto& [name, link] : robot.links)
+    if (!parent_joint.count(name)) roots.push_back(&link);
+  std::sort(roots.begin(), roots.end(), [](const UrdfLink* a, const UrdfLink* b) { return a->line < b->line; });
+  if (roots.size() > 1)
+    throw InputError({ctx.file, roots[1]->line, 0, "link " + roots[1]->name},
+                     "this link and link '" + roots[0]->name + "' (line " + std::to_string(roots[0]->line) +
+                         ") both have no parent joint: a URDF is one tree; connect them with a joint");
+  std::set<std::string> reached;
+  if (!roots.empty()) {
+    std::vector<const std::string*> pending{&roots[0]->name};
+    while (!pending.empty()) {
+      const std::string& link = *pending.back();
+      pending.pop_back();
+      reached.insert(link);
+      for (const UrdfJoint* j : robot.children_of(link)) pending.push_back(&j->child);
+    }
+  }
+  // Every link has one parent joint, so a link the root does not reach lies below a cycle:
+  // following its parents finds it.
+  for (const auto& [name, link] : robot.links) {
+    if (reached.count(name)) continue;
+    std::vector<std::size_t> path;  // parent joints upwards from `name`, until one repeats
+    std::set<std::size_t> seen;
+    std::size_t repeat = parent_joint.at(name);
+    for (; seen.insert(repeat).second; repeat = parent_joint.at(robot.joints[repeat].parent)) path.push_back(repeat);
+    std::vector<std::size_t> in_cycle(std::find(path.begin(), path.end(), repeat), path.end());
+    std::sort(in_cycle.begin(), in_cycle.end());  // document order: reported at the first
+    std::string cycle;
+    for (const std::size_t k : in_cycle) cycle += (cycle.empty() ? "" : ", ") + robot.joints[k].name;
+    throw InputError(ctx.at(joint_elements[in_cycle[0]], "joint " + robot.joints[in_cycle[0]].name),
+                     "joints " + cycle + " form a cycle" + (roots.empty() ? "" : " not connected to the root link '" + roots[0]->name + "'") +
+                         ": a URDF describes a tree; remove one of them");
+  }
+  return roots.front()->name;  // there is one: with none, every link lies below a cycle
+}
+
+}  // namespace
 
 UrdfRobot read_urdf(const std::filesystem::path& file) {
   RoundingScope rounding;
   const XmlContext ctx{file.string()};
   const std::string text = read_text(file);
+  check_xml_shape(text, file.string());
   TiXmlDocument doc;
   doc.Parse(text.c_str());
   if (doc.Error())
@@ -197,21 +367,39 @@ UrdfRobot read_urdf(const std::filesystem::path& file) {
 
   // Every number that enters a bound is re-read from the XML, and read before urdfdom parses the
   // file: a bad one (nan, 1e999, a typo) is then reported at its line, where urdfdom would only
-  // say which element it could not parse.
+  // say which element it could not parse. So is the tree: urdfdom's messages have no line.
   UrdfRobot robot;
   robot.file = file;
+  const auto count_check = [&](const TiXmlElement* e, std::size_t count, const char* what) {
+    if (count > kMaxUrdfLinks)
+      throw InputError(ctx.at(e), std::string("more than ") + std::to_string(kMaxUrdfLinks) + " " + what +
+                                      ": far more than any robot has; this is not a robot's URDF");
+  };
   for (const TiXmlElement* e = root->FirstChildElement("link"); e; e = e->NextSiblingElement("link")) {
     UrdfLink link;
-    link.name = e->Attribute("name") ? e->Attribute("name") : "";
+    link.name = name_of(e);
     link.line = e->Row();
+    if (link.name.empty()) throw InputError(ctx.at(e), "a <link> without a name: give it name=\"...\"");
+    count_check(e, robot.links.size() + 1, "links");
     link.inertia = inertia_of(ctx, e, link.name);
-    robot.links[link.name] = link;
+    const auto [it, first] = robot.links.emplace(link.name, link);
+    if (!first)
+      throw InputError(ctx.at(e, "link " + link.name),
+                       "a second link named '" + link.name + "' (the first is at line " + std::to_string(it->second.line) +
+                           "): link names must be unique");
   }
   std::vector<const TiXmlElement*> joint_elements;
+  std::set<std::string> joint_names;
   for (const TiXmlElement* e = root->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
     UrdfJoint j;
-    j.name = e->Attribute("name") ? e->Attribute("name") : "";
+    j.name = name_of(e);
     j.line = e->Row();
+    if (j.name.empty()) throw InputError(ctx.at(e), "a <joint> without a name: give it name=\"...\"");
+    count_check(e, robot.joints.size() + 1, "joints");
+    if (!joint_names.insert(j.name).second)
+      throw InputError(ctx.at(e, "joint " + j.name), "a second joint named '" + j.name + "': joint names must be unique");
+    j.parent = joint_link(ctx, e, "parent", robot.links);
+    j.child = joint_link(ctx, e, "child", robot.links);
     const std::string type = e->Attribute("type") ? e->Attribute("type") : "";
     j.origin = origin_of(ctx, e);
     if (type == "revolute" || type == "continuous" || type == "prismatic") {
@@ -233,8 +421,11 @@ UrdfRobot read_urdf(const std::filesystem::path& file) {
     robot.joints.push_back(std::move(j));
     joint_elements.push_back(e);
   }
+  for (std::size_t k = 0; k < robot.joints.size(); ++k) robot.children[robot.joints[k].parent].push_back(k);
+  if (robot.links.empty()) throw InputError(ctx.at(root), "no <link>: a URDF describes at least one link");
+  robot.root_link = check_tree(ctx, robot, joint_elements);
 
-  // Structure and joint kinds as urdfdom understands them.
+  // Joint kinds as urdfdom understands them.
   CollectingOutput output;
   urdf::ModelInterfaceSharedPtr parsed;
   {
@@ -245,7 +436,6 @@ UrdfRobot read_urdf(const std::filesystem::path& file) {
     throw InputError({file.string()}, "urdfdom rejected the URDF: " +
                                           (output.errors.empty() ? std::string("no details") : output.errors));
   robot.name = parsed->getName();
-  robot.root_link = parsed->getRoot()->name;
   for (std::size_t k = 0; k < robot.joints.size(); ++k) {
     UrdfJoint& j = robot.joints[k];
     const TiXmlElement* e = joint_elements[k];
@@ -266,8 +456,6 @@ UrdfRobot read_urdf(const std::filesystem::path& file) {
                          "floating and planar joints are not supported: declare the base motion as "
                          "`passive:` joints in the model file and make the URDF root the chassis link");
     }
-    j.parent = uj.parent_link_name;
-    j.child = uj.child_link_name;
   }
   return robot;
 }

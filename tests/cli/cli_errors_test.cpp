@@ -50,6 +50,24 @@ TEST(CliErrors, UnknownSymbolInSuspensionExpression) {
   expect_cli_error("eval", false, "k*(1 + pitch^2)", "k*(1 + pich^2)", "pich", "pich");
 }
 
+// Issue 19 #1, the fuzzer's reproducer: q_A from link R to itself left R and q_A out of
+// urdfdom's tree; eval then corrupted the heap and info printed a model without them.
+TEST(CliErrors, SelfLoopJointInThePlanarUrdf) {
+  const ScratchDir dir;
+  const std::string urdf = replaced(read_all(shipped_model("planar/planar.urdf")), "<child link=\"A\"/>", "<child link=\"R\"/>");
+  dir.write("planar.urdf", urdf);
+  const auto model = dir.write("model.yaml", read_all(shipped_model("planar/model.yaml")));
+  const std::string where = (dir.path() / "planar.urdf").string() + ":" + std::to_string(line_of(urdf, "<joint name=\"q_A\"")) + ":";
+  for (const char* command : {"eval", "info", "export-mjcf"}) {
+    SCOPED_TRACE(command);
+    expect_bad_input(run_fbverify(dir, std::string(command) + " " + quoted(model) + (command == std::string("eval") ? " --state q_R=0.3" : "")),
+                     where, "the parent and the child are both link 'R'");
+  }
+  expect_bad_input(run_fbverify(dir, "--certify " + quoted(shipped_model("planar/gains-paper-tuned.yaml")) + " --model " + quoted(model) +
+                                         " --max-boxes 50 --time-limit 0"),
+                   where, "both link 'R'");
+}
+
 TEST(CliErrors, PayloadOutsideItsRange) {
   const ScratchDir dir;
   const auto model = shipped_model("rover/model-payload.yaml");

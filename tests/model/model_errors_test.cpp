@@ -146,6 +146,49 @@ TEST(ModelErrors, NonFiniteNumbers) {
   }
 }
 
+// The joints must make the links one tree (issue 19 #1: a joint from a link to itself left a
+// declared coordinate unattached, and eval corrupted the heap).
+TEST(ModelErrors, JointsThatDoNotMakeOneTree) {
+  const std::string wrist_parent = "<parent link=\"arm\"/>\n    <child link=\"hand\"/>";
+  expect_urdf_error(wrist_parent, "<parent link=\"hand\"/>\n    <child link=\"hand\"/>", "<joint name=\"wrist\"",
+                    "the parent and the child are both link 'hand'");
+  expect_urdf_error(wrist_parent, "<parent link=\"arm\"/>\n    <child link=\"palm\"/>", "<child link=\"palm\"",
+                    "the child link 'palm' is not declared");
+  expect_urdf_error(wrist_parent, "<child link=\"hand\"/>", "<joint name=\"wrist\"", "no <parent link=");
+  expect_urdf_error(wrist_parent, "<parent link=\"base\"/>\n    <child link=\"arm\"/>", "<joint name=\"wrist\"",
+                    "link 'arm' is already the child of joint 'shoulder'");
+  const std::string cycle = "  <link name=\"x\"/>\n  <link name=\"y\"/>\n"
+                            "  <joint name=\"xy\" type=\"fixed\"><parent link=\"x\"/><child link=\"y\"/></joint>\n"
+                            "  <joint name=\"yx\" type=\"fixed\"><parent link=\"y\"/><child link=\"x\"/></joint>\n</robot>";
+  expect_urdf_error("</robot>", cycle, "<joint name=\"xy\"", "joints xy, yx form a cycle not connected to the root link 'base'");
+  expect_urdf_error("</robot>", "  <link name=\"orphan\"/>\n</robot>", "<link name=\"orphan\"",
+                    "this link and link 'base'");
+  expect_urdf_error("<link name=\"hand\">", "<link name=\"arm\">", "<link name=\"arm\">\n    <inertial>\n      <origin xyz=\"0.05",
+                    "a second link named 'arm'");
+}
+
+// Issue 19 #2: TinyXML recursed once per nesting level (SIGSEGV after 16 s at 100,000 levels).
+TEST(ModelErrors, XmlNestedOrWideBeyondAUrdf) {
+  std::string deep;
+  for (int k = 0; k < 100000; ++k) deep += "<a>";
+  expect_urdf_error("</robot>", deep + "\n</robot>", "<a><a>", "nested more than 100 deep");
+  std::string wide = "<a";
+  for (int k = 0; k < 101; ++k) wide += " x" + std::to_string(k) + "=\"0\"";
+  expect_urdf_error("</robot>", wide + "/>\n</robot>", "<a x0", "more than 100 attributes");
+  // Nesting is counted as TinyXML reads it: a quoted "/>" ends no element, "/>" ends an empty
+  // one, end tags close, comments and CDATA hold no elements.
+  std::string quoted;
+  for (int k = 0; k < 101; ++k) quoted += "<a x=\"/>\">";
+  expect_urdf_error("</robot>", quoted + "\n</robot>", "<a x=", "nested more than 100 deep");
+  std::string flat = "<a>";
+  for (int k = 0; k < 150; ++k) flat += "<b/><c x='>'></c><!-- <d> --><![CDATA[<e>]]>";
+  const ScratchDir dir;
+  EXPECT_NO_THROW(load_robot_model(
+      write_tiny_model(dir, kTinyModel, replaced(std::string(kTinyUrdf), "</robot>", flat + "</a>\n</robot>"))));
+  // A declaration whose quotes TinyXML could pair past its first '>' is refused, not guessed.
+  expect_urdf_error("<?xml version=\"1.0\"?>", "<?xml version=\">\"?>", "<?xml", "malformed XML declaration");
+}
+
 TEST(ModelErrors, WrongSuspensionMatrixSize) {
   expect_model_error("- [\"10\", \"0\"]", "- [\"10\", \"0\", \"0\"]", "[\"10\"", "3 entries, expected 2");
 }

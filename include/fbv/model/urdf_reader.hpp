@@ -1,7 +1,7 @@
-// Reads a URDF file: urdfdom validates the structure (the tree, joint kinds, limits), and the
-// decimal text of every number that enters a bound (origins, axes, masses, inertias, limits) is
-// re-read from the XML and enclosed rigorously (urdfdom keeps only rounded doubles and turns
-// rpy into a rounded quaternion).
+// Reads a URDF file: fbverify checks that the joints make the links one tree, urdfdom validates
+// the joint kinds and limits, and the decimal text of every number that enters a bound (origins,
+// axes, masses, inertias, limits) is re-read from the XML and enclosed rigorously (urdfdom keeps
+// only rounded doubles and turns rpy into a rounded quaternion).
 #pragma once
 
 #include <filesystem>
@@ -37,14 +37,19 @@ struct UrdfRobot {
   std::string root_link;
   std::map<std::string, UrdfLink> links;
   std::vector<UrdfJoint> joints;  // document order
+  // link -> the indices in `joints` of the joints it is the parent of, in document order
+  std::map<std::string, std::vector<std::size_t>> children;
 
   const UrdfJoint* joint(const std::string& name) const;
   std::vector<const UrdfJoint*> children_of(const std::string& link) const;
 };
 
-// Throws InputError naming the file and line: unreadable file, malformed XML, xacro input (with
-// the command that expands it), floating/planar/mimic joints, negative mass, non-positive-
-// definite inertia, numbers that are not finite decimals.
+// The result is one tree: every link but the root is the child of exactly one joint and is
+// reached from the root. Throws InputError naming the file and line: unreadable file, malformed
+// XML, XML nested or sized far beyond a URDF, xacro input (with the command that expands it),
+// joints naming links that are not declared, a joint from a link to itself, a link with two
+// parents, cycles, more than one root, floating/planar/mimic joints, negative mass,
+// non-positive-definite inertia, numbers that are not finite decimals.
 UrdfRobot read_urdf(const std::filesystem::path& file);
 
 // The smallest principal moment of an inertia tensor (at its midpoint) when it is negative beyond
