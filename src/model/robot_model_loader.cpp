@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <set>
+#include <stdexcept>
 
 #include "fbv/io/input_error.hpp"
 #include "fbv/model/robot_model.hpp"
@@ -26,6 +27,10 @@ Placement<Interval> joint_motion(JointType type, const Vector3<Interval>& axis, 
     m.translation = axis * q;
   return m;
 }
+
+// H and its derivatives grow as the square and the cube of the coordinates: the cap keeps every
+// command's memory and time bounded on any input (the rover has 9).
+constexpr std::size_t kMaxCoordinates = 64;
 
 JointType joint_type_of(UrdfJoint::Kind k) {
   return k == UrdfJoint::Kind::kPrismatic ? JointType::kPrismatic : JointType::kRevolute;
@@ -153,6 +158,10 @@ class Loader {
 
   void add_coordinate(const Coordinate& c, const YAML::Node& where) {
     if (model_.coordinate_index(c.name) >= 0) throw in_.error(where, "coordinate '" + c.name + "' is declared twice");
+    if (model_.coordinates.size() == kMaxCoordinates)
+      throw in_.error(where, "more than " + std::to_string(kMaxCoordinates) +
+                                 " coordinates: the branch and bound splits boxes of every coordinate, and far fewer "
+                                 "already take hours; lock the joints that do not matter (`locked:`)");
     model_.coordinates.push_back(c);
   }
 
@@ -187,12 +196,52 @@ class Loader {
       m.bodies.emplace_back();
     }
     const int root_body = model_.n_passive - 1;  // -1: the root link is the fixed world
-    attach_link(urdf_.root_link, root_body, Placement<Interval>{});
+    // Depth first with an explicit stack (a chain of fixed joints is as deep as the URDF has
+    // links), in the order a recursion would take: a joint's rigid-body index is given when its
+    // edge is taken, so the model (and every certificate's hash of it) does not depend on how
+    // the walk is written.
+    std::vector<Edge> pending;
+    attach_link(urdf_.root_link, root_body, Placement<Interval>{}, pending);
+    while (!pending.empty()) {
+      const Edge e = std::move(pending.back());
+      pending.pop_back();
+      const UrdfJoint* j = e.joint;
+      const Placement<Interval> joint_frame = compose(e.in_body, j->origin);
+      const int coordinate = model_.coordinate_index(j->name);
+      if (coordinate >= 0) {
+        Model::Joint mj;
+        mj.name = j->name;
+        mj.type = joint_type_of(j->kind);
+        mj.parent = e.body;
+        mj.placement = joint_frame;
+        mj.axis = j->axis;
+        mj.coordinate = coordinate;
+        model_.rigid.joints.push_back(mj);
+        model_.rigid.bodies.emplace_back();
+        attach_link(j->child, model_.rigid.nq() - 1, Placement<Interval>{}, pending);
+      } else if (const Interval* value = locked_value(j->name)) {
+        attach_link(j->child, e.body, compose(joint_frame, joint_motion(joint_type_of(j->kind), j->axis, *value)), pending);
+      } else {
+        attach_link(j->child, e.body, joint_frame, pending);  // fixed
+      }
+    }
+    // read_urdf proves the joints one tree, so every declared coordinate has its joint now; the
+    // dynamics index the coordinates by joint, and a missing one would corrupt memory.
+    if (m.nq() != model_.nq())
+      throw std::logic_error("fbverify bug: " + std::to_string(model_.nq() - m.nq()) + " coordinates were not attached");
     model_.total_mass = Interval(0.0);
     for (const auto& [name, mass] : model_.link_masses) model_.total_mass += mass;
   }
 
-  void attach_link(const std::string& link, int body, const Placement<Interval>& in_body) {
+  // A joint below a link already attached: `body` carries that link at `in_body`.
+  struct Edge {
+    const UrdfJoint* joint;
+    int body;
+    Placement<Interval> in_body;
+  };
+
+  // Adds `link`'s inertia to `body` (-1: the world) at `in_body`, and its joints to `pending`.
+  void attach_link(const std::string& link, int body, const Placement<Interval>& in_body, std::vector<Edge>& pending) {
     const UrdfLink& l = urdf_.links.at(link);
     model_.link_masses[link] = l.inertia.mass;
     if (body >= 0) model_.rigid.bodies[body] += act(in_body, l.inertia);
@@ -200,26 +249,8 @@ class Loader {
       model_.payload->body = body;
       model_.payload->in_body = in_body;
     }
-    for (const UrdfJoint* j : urdf_.children_of(link)) {
-      const Placement<Interval> joint_frame = compose(in_body, j->origin);
-      const int coordinate = model_.coordinate_index(j->name);
-      if (coordinate >= 0) {
-        Model::Joint mj;
-        mj.name = j->name;
-        mj.type = joint_type_of(j->kind);
-        mj.parent = body;
-        mj.placement = joint_frame;
-        mj.axis = j->axis;
-        mj.coordinate = coordinate;
-        model_.rigid.joints.push_back(mj);
-        model_.rigid.bodies.emplace_back();
-        attach_link(j->child, model_.rigid.nq() - 1, Placement<Interval>{});
-      } else if (const Interval* value = locked_value(j->name)) {
-        attach_link(j->child, body, compose(joint_frame, joint_motion(joint_type_of(j->kind), j->axis, *value)));
-      } else {
-        attach_link(j->child, body, joint_frame);  // fixed
-      }
-    }
+    const std::vector<const UrdfJoint*> children = urdf_.children_of(link);
+    for (auto j = children.rbegin(); j != children.rend(); ++j) pending.push_back({*j, body, in_body});  // first on top
   }
 
   // `link_override: {LINK: {mass, com, inertia}}` replaces a URDF link's inertial data (e.g. a

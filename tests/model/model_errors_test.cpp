@@ -189,6 +189,47 @@ TEST(ModelErrors, XmlNestedOrWideBeyondAUrdf) {
   expect_urdf_error("<?xml version=\"1.0\"?>", "<?xml version=\">\"?>", "<?xml", "malformed XML declaration");
 }
 
+// Issue 19 #3: the loader recursed once per link (a 60,000-link chain overflowed the stack).
+TEST(ModelErrors, LongChainsOfFixedJoints) {
+  const auto chain = [](int links, bool masses) {
+    const std::string inertial =
+        masses ? "<inertial><mass value=\"0.001\"/><inertia ixx=\"1e-6\" iyy=\"1e-6\" izz=\"1e-6\"/></inertial>" : "";
+    std::string text;
+    for (int k = 0; k < links; ++k)
+      text += "  <link name=\"c" + std::to_string(k) + "\">" + inertial + "</link>\n"
+              "  <joint name=\"f" + std::to_string(k) + "\" type=\"fixed\"><parent link=\"" +
+              (k == 0 ? std::string("hand") : "c" + std::to_string(k - 1)) + "\"/><child link=\"c" + std::to_string(k) +
+              "\"/><origin xyz=\"0.001 0 0\"/></joint>\n";
+    return replaced(std::string(kTinyUrdf), "</robot>", text + "</robot>");
+  };
+  {
+    const ScratchDir dir;
+    const std::string text = chain(60000, false);
+    const auto model = write_tiny_model(dir, kTinyModel, text);
+    expect_error_at(load_error(model), dir.path() / "robot.urdf", line_of(text, "<link name=\"c9997\""),
+                    "more than 10000 links");
+  }
+  // 9,997 links below the tiny model's three: the whole chain rides on the wrist's body.
+  const ScratchDir dir;
+  const RobotModel robot = load_robot_model(write_tiny_model(dir, kTinyModel, chain(9997, true)));
+  EXPECT_EQ(robot.link_masses.size(), 10000u);
+  EXPECT_NEAR(robot.total_mass.midpoint(), 3.5 + 9.997, 1e-9);
+}
+
+TEST(ModelErrors, MoreCoordinatesThanTheCap) {
+  std::string joints, active;
+  for (int k = 0; k < 62; ++k) {  // with z, pitch and shoulder: 65 coordinates
+    const std::string c = "c" + std::to_string(k);
+    joints += "  <link name=\"" + c + "\"/>\n  <joint name=\"" + c + "\" type=\"continuous\"><parent link=\"" +
+              (k == 0 ? std::string("hand") : "c" + std::to_string(k - 1)) + "\"/><child link=\"" + c + "\"/></joint>\n";
+    active += ", " + c;
+  }
+  const ScratchDir dir;
+  const std::string model = replaced(std::string(kTinyModel), "active: [shoulder]", "active: [shoulder" + active + "]");
+  const auto file = write_tiny_model(dir, model, replaced(std::string(kTinyUrdf), "</robot>", joints + "</robot>"));
+  expect_error_at(load_error(file), file, line_of(model, "active:"), "more than 64 coordinates");
+}
+
 TEST(ModelErrors, WrongSuspensionMatrixSize) {
   expect_model_error("- [\"10\", \"0\"]", "- [\"10\", \"0\", \"0\"]", "[\"10\"", "3 entries, expected 2");
 }
