@@ -79,7 +79,7 @@ class Context {
   void reject_duplicate_keys(const YAML::Node& map) const {
     std::set<std::string> seen;
     for (const auto& kv : map)
-      if (!seen.insert(in.text(kv.first)).second)
+      if (!seen.insert(in.key(kv.first)).second)
         throw in.error(kv.first, "`" + kv.first.Scalar() +
                                      "` appears twice in this mapping: ROS takes the last one and "
                                      "fbverify would read the first; keep one");
@@ -349,7 +349,7 @@ void collect_declared_types(const Context& c, const YAML::Node& manager, RosFile
   c.reject_duplicate_keys(manager);
   for (const auto& kv : manager)
     if (kv.second.IsMap())
-      if (const YAML::Node type = kv.second["type"]) f.ros2_types.emplace(c.in.text(kv.first), std::pair{c.in.text(type), type});
+      if (const YAML::Node type = kv.second["type"]) f.ros2_types.emplace(c.in.key(kv.first), std::pair{c.in.text(type), type});
 }
 
 // Controllers are found by structure, under any namespaces: a map with `ros__parameters:` is a
@@ -358,7 +358,7 @@ void collect_declared_types(const Context& c, const YAML::Node& manager, RosFile
 void collect(const Context& c, const YAML::Node& map, const std::string& prefix, RosFile& f) {
   c.reject_duplicate_keys(map);
   for (const auto& kv : map) {
-    const std::string key = c.in.text(kv.first);
+    const std::string key = c.in.key(kv.first);
     const YAML::Node& v = kv.second;
     if (key == "gains") {
       f.ros2.push_back(controller(prefix + key, kv.first, map));
@@ -418,7 +418,7 @@ void ros2_entries(const Context& c, const RosController& ctl, std::vector<JointG
   if (!gains) return;  // broadcasters, forward-command controllers: no PID
   c.in.require_map(gains, "`gains`");
   c.reject_duplicate_keys(gains);
-  for (const auto& kv : gains) out.push_back({&ctl, c.in.text(kv.first), kv.first, kv.second});
+  for (const auto& kv : gains) out.push_back({&ctl, c.in.key(kv.first), kv.first, kv.second});
 }
 
 void resolve_ros2_controller(const Context& c, const RosFile& f, RosController& ctl) {
@@ -584,7 +584,7 @@ JointPid read_pid(Context& c, const Dialect& d, const JointGains& e) {
   c.in.require_map(e.pid, "the PID gains of " + e.joint);
   c.reject_duplicate_keys(e.pid);
   for (const auto& kv : e.pid) {
-    const std::string key = c.in.text(kv.first);
+    const std::string key = c.in.key(kv.first);
     const PidParameter* p = pid_parameter(d, key);
     if (!p) {
       c.add(kv.first, Severity::kWarning,

@@ -59,7 +59,7 @@ void YamlInput::require_sequence(const YAML::Node& node, const std::string& what
 
 void YamlInput::allow_keys(const YAML::Node& map, std::initializer_list<const char*> allowed) const {
   for (const auto& kv : map) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = this->key(kv.first);
     bool known = false;
     std::string list;
     for (const char* a : allowed) {
@@ -68,6 +68,11 @@ void YamlInput::allow_keys(const YAML::Node& map, std::initializer_list<const ch
     }
     if (!known) throw error(kv.first, "unknown key `" + key + "`: expected one of " + list);
   }
+}
+
+std::string YamlInput::key(const YAML::Node& key) const {
+  if (!key.IsScalar()) throw error(key, "a key must be a plain name, not a mapping or a list (YAML's `? ...` form)");
+  return key.Scalar();
 }
 
 std::string YamlInput::text(const YAML::Node& scalar) const {

@@ -73,7 +73,7 @@ class Loader {
   void read_parameters(const YAML::Node& node) {
     if (!node) return;
     in_.require_map(node, "parameters");
-    for (const auto& kv : node) model_.parameters[in_.text(kv.first)] = in_.number_or_range(kv.second, "parameter");
+    for (const auto& kv : node) model_.parameters[in_.key(kv.first)] = in_.number_or_range(kv.second, "parameter");
   }
 
   void read_passive(const YAML::Node& node) {
@@ -148,7 +148,7 @@ class Loader {
     if (!node) return;
     in_.require_map(node, "locked");
     for (const auto& kv : node) {
-      const std::string name = in_.text(kv.first);
+      const std::string name = in_.key(kv.first);
       const UrdfJoint* j = urdf_.joint(name);
       if (!j) throw in_.error(kv.first, "no joint '" + name + "' in " + urdf_.file.string() + joint_list());
       if (model_.coordinate_index(name) >= 0) throw in_.error(kv.first, "joint '" + name + "' is both active and locked");
@@ -259,7 +259,7 @@ class Loader {
     if (!node) return;
     in_.require_map(node, "link_override");
     for (const auto& kv : node) {
-      const std::string name = in_.text(kv.first);
+      const std::string name = in_.key(kv.first);
       auto it = urdf_.links.find(name);
       if (it == urdf_.links.end()) throw in_.error(kv.first, "no link '" + name + "' in " + urdf_.file.string() + link_list());
       const YAML::Node& o = kv.second;
@@ -410,7 +410,7 @@ class Loader {
       source->require_map(matrices, "suspension file");
       if (const YAML::Node p = matrices["parameters"]) {
         source->require_map(p, "parameters");
-        for (const auto& kv : p) parameters[source->text(kv.first)] = source->number_or_range(kv.second, "parameter");
+        for (const auto& kv : p) parameters[source->key(kv.first)] = source->number_or_range(kv.second, "parameter");
       }
       const YAML::Node file_coords = source->require(matrices, "coordinates");
       source->require_sequence(file_coords, "coordinates");
@@ -420,7 +420,7 @@ class Loader {
       std::map<std::string, std::string> to_model;  // file name -> passive coordinate name
       if (const YAML::Node map = node["coordinates"]) {
         in_.require_map(map, "coordinates");
-        for (const auto& kv : map) to_model[in_.text(kv.first)] = in_.text(kv.second);
+        for (const auto& kv : map) to_model[in_.key(kv.first)] = in_.text(kv.second);
       }
       for (int f = 0; f < n; ++f) {
         const std::string file_name = source->text(file_coords[f]);

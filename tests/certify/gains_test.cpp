@@ -197,6 +197,12 @@ TEST(FbverifyGains, NonFiniteOrNonNumbersAreBadInput) {
   expect_refused(write("K_P: 1\nK_I: 1\nK_D:\n  - [1, 0]\n  - [0, abc]\n"), planar(), 5);
 }
 
+// Issue 19 #4: a key that is itself a mapping was a yaml-cpp "bad conversion" (exit 4).
+TEST(FbverifyGains, KeysThatAreNotNamesAreBadInput) {
+  expect_refused(write("K_P: 1\nK_I: 1\nK_D: 1\n? {a: 1}\n: 2\n"), planar(), 4, "a key must be a plain name");
+  expect_refused(write("? [a]\n: {type: x, joint: q_A}\n"), planar(), 1, "a key must be a plain name");
+}
+
 TEST(FbverifyGains, MalformedYamlIsBadInput) {
   expect_refused(write("K_P: [1, 2\nK_I: 1\n"), planar(), 2, "malformed YAML");
   expect_refused(write("K_P: 1\n  K_I: : 1\n"), planar(), 2, "malformed YAML");

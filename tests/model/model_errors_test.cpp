@@ -230,6 +230,15 @@ TEST(ModelErrors, MoreCoordinatesThanTheCap) {
   expect_error_at(load_error(file), file, line_of(model, "active:"), "more than 64 coordinates");
 }
 
+// Issue 19 #4: a key that is itself a mapping was a yaml-cpp "bad conversion" (exit 4).
+TEST(ModelErrors, KeysThatAreNotNames) {
+  const ScratchDir dir;
+  const std::string text = std::string(kTinyModel) + "? {a: 1}\n: 2\n";
+  expect_error_at(load_error(write_tiny_model(dir, text)), dir.path() / "model.yaml", line_of(text, "? {a"),
+                  "a key must be a plain name");
+  expect_model_error("parameters:\n  k: 100", "parameters:\n  ? [k]\n  : 100", "? [k]", "a key must be a plain name");
+}
+
 TEST(ModelErrors, WrongSuspensionMatrixSize) {
   expect_model_error("- [\"10\", \"0\"]", "- [\"10\", \"0\", \"0\"]", "[\"10\"", "3 entries, expected 2");
 }

@@ -30,6 +30,8 @@ class YamlInput {
   // Refuses keys outside `allowed` (a misspelt key must not silently become a default).
   void allow_keys(const YAML::Node& map, std::initializer_list<const char*> allowed) const;
 
+  // The text of a mapping's key, which YAML allows to be a mapping or a list itself.
+  std::string key(const YAML::Node& key) const;
   std::string text(const YAML::Node& scalar) const;
   // A decimal number, or a constant expression such as "-pi/2", enclosed.
   Interval number(const YAML::Node& scalar, const std::string& what) const;
