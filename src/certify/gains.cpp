@@ -86,6 +86,24 @@ class Context {
   }
 };
 
+// Physical gains lie far below this (the rover's K_P is 85 N m/rad). Above it the conditions'
+// products (alpha^2 lambda_max(H), K_I/alpha, the Gershgorin sums of the eigenvalue bounds)
+// overflow the doubles into inf - inf, and such a bound decides nothing.
+constexpr double kMaxGain = 1e12;
+
+// `value`, read at `node` for the gain `what`, if its magnitude is physical.
+Interval physical_gain(const Context& c, const YAML::Node& node, const Interval& value, const std::string& what) {
+  if (value.magnitude() > kMaxGain)
+    throw c.in.error(node, fmt::format("{} = {} is beyond {:g} in magnitude, far above any physical gain, and the "
+                                       "conditions' bounds would overflow: give the gain in SI units (N m/rad, N/m)",
+                                       what, c.in.text(node), kMaxGain));
+  return value;
+}
+
+Interval gain_number(const Context& c, const YAML::Node& node, const std::string& what) {
+  return physical_gain(c, node, c.in.number(node, what), what);
+}
+
 bool is_fbverify_file(const YAML::Node& root) {
   return std::any_of(kFbverifyKeys.begin(), kFbverifyKeys.end(),
                      [&](const char* key) { return bool(root[key]); });
@@ -134,7 +152,7 @@ struct Entry {
 };
 
 Entry read_entry(const Context& c, const YAML::Node& node, const std::string& what) {
-  Entry e{c.in.number(node, what), {}};
+  Entry e{gain_number(c, node, what), {}};
   const std::string text = c.in.text(node);
   if (const auto d = canonical_decimal(text)) {
     e.exact = *d;
@@ -194,12 +212,12 @@ IntervalMatrixX read_matrix(Context& c, const YAML::Node& node, const std::strin
   };
   IntervalMatrixX listed = IntervalMatrixX::Constant(n, n, Interval(0.0));  // in file order
   if (node.IsScalar()) {
-    const Interval s = c.in.number(node, name);
+    const Interval s = gain_number(c, node, name);
     for (int a = 0; a < n; ++a) listed(a, a) = s;
   } else if (node.IsSequence() && all(&YAML::Node::IsScalar)) {
     if (static_cast<int>(node.size()) != n)
       throw c.in.error(node, fmt::format("{} lists {} numbers for its diagonal{}", name, node.size(), model_size));
-    for (int a = 0; a < n; ++a) listed(a, a) = c.in.number(node[a], fmt::format("{}[{}]", name, a));
+    for (int a = 0; a < n; ++a) listed(a, a) = gain_number(c, node[a], fmt::format("{}[{}]", name, a));
   } else if (node.IsSequence() && all(&YAML::Node::IsSequence)) {
     if (static_cast<int>(node.size()) != n)
       throw c.in.error(node, fmt::format("{} has {} rows{}", name, node.size(), model_size));
@@ -238,10 +256,12 @@ Gains read_fbverify(Context& c) {
   Gains g;
   g.format = "fbverify";
   if (const YAML::Node a = root["alpha"]) {
-    g.alpha = c.in.number(a, "alpha");
-    if (!certainly_gt(*g.alpha, Interval(0.0)))
-      throw c.in.error(a, "alpha must be positive (it weighs the cross term of the Lyapunov function); "
-                          "leave it out to let fbverify search the valid range");
+    g.alpha = gain_number(c, a, "alpha");
+    if (!certainly_gt(*g.alpha, Interval(1.0 / kMaxGain)))
+      throw c.in.error(a, fmt::format("alpha must be positive, and above {:g} (it weighs the cross term of the Lyapunov "
+                                      "function, and K_I/alpha would overflow); leave it out to let fbverify search the "
+                                      "valid range",
+                                      1.0 / kMaxGain));
   }
   if (const YAML::Node m = root["model"]) {
     const std::filesystem::path named = c.in.relative_path(m);
@@ -607,7 +627,7 @@ JointPid read_pid(Context& c, const Dialect& d, const JointGains& e) {
     const YAML::Node v = e.pid[kPidKeys[g]];
     r.at[g] = v ? v : e.pid;
     if (v) {
-      r.gain[g] = ros_number(c, d, v, kPidKeys[g], false);
+      r.gain[g] = physical_gain(c, v, ros_number(c, d, v, kPidKeys[g], false), kPidKeys[g]);
     } else if (!d.ros2 && g == 0) {
       throw c.in.error(e.pid, "no `p:` for " + e.joint + ": control_toolbox refuses to start a PID without it");
     } else {

@@ -55,9 +55,12 @@ bool proves(const Congruence& c, double mu, double sign) {
 double prove_bound(const Congruence& c, double candidate, double inner, double outer, double sign, int steps) {
   double proven = outer;
   const double scale = std::max({std::fabs(candidate), std::isfinite(outer) ? std::fabs(outer) : 0.0, 1e-300});
+  // A matrix whose entries overflowed (an infinite `outer`, or an infinite `inner` from
+  // entire Rayleigh quotients) gives no finite point between them: `proven` stands, never a
+  // NaN inf - inf for a bound.
   for (double margin = 1e-15; margin < 1e-5; margin *= 100) {
     const double mu = candidate + sign * margin * scale;
-    if (sign * (mu - proven) >= 0) break;
+    if (!std::isfinite(mu) || sign * (mu - proven) >= 0) break;
     if (proves(c, mu, sign)) {
       proven = mu;
       break;
@@ -66,7 +69,7 @@ double prove_bound(const Congruence& c, double candidate, double inner, double o
   double lo = inner;
   for (int s = 0; s < steps; ++s) {
     const double mid = lo + 0.5 * (proven - lo);
-    if (mid == lo || mid == proven) break;
+    if (!std::isfinite(mid) || mid == lo || mid == proven) break;
     if (proves(c, mid, sign))
       proven = mid;
     else

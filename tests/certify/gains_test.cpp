@@ -197,6 +197,17 @@ TEST(FbverifyGains, NonFiniteOrNonNumbersAreBadInput) {
   expect_refused(write("K_P: 1\nK_I: 1\nK_D:\n  - [1, 0]\n  - [0, abc]\n"), planar(), 5);
 }
 
+// Issue 19 #5: K_D 1e308 overflowed the eigenvalue bounds into NaN (exit 4); 1e200 gave "not
+// certified" from bounds that had left the doubles.
+TEST(FbverifyGains, GainsBeyondThePhysicalCapAreBadInput) {
+  expect_refused(write("K_P: 1\nK_I: 1\nK_D: 1e308\n"), planar(), 3, "K_D = 1e308 is beyond 1e+12");
+  expect_refused(write("K_P: [1, -2e12]\nK_I: 1\nK_D: 1\n"), planar(), 1, "K_P[1] = -2e12 is beyond");
+  expect_refused(write("K_P: 1\nK_I: [[1, 1e13], [1e13, 1]]\nK_D: 1\n"), planar(), 2, "K_I[0][1] = 1e13 is beyond");
+  expect_refused(write("alpha: 1e13\nK_P: 1\nK_I: 1\nK_D: 1\n"), planar(), 1, "alpha = 1e13 is beyond");
+  expect_refused(write("alpha: 1e-13\nK_P: 1\nK_I: 1\nK_D: 1\n"), planar(), 1, "above 1e-12");
+  EXPECT_NO_THROW(fbv::load_gains(write("K_P: 1e12\nK_I: 1\nK_D: -1e12\n"), planar()));
+}
+
 // Issue 19 #4: a key that is itself a mapping was a yaml-cpp "bad conversion" (exit 4).
 TEST(FbverifyGains, KeysThatAreNotNamesAreBadInput) {
   expect_refused(write("K_P: 1\nK_I: 1\nK_D: 1\n? {a: 1}\n: 2\n"), planar(), 4, "a key must be a plain name");
@@ -374,6 +385,8 @@ TEST(Ros1Gains, NumbersMustBeNumbersAsRosReadsThem) {
     EXPECT_NO_THROW(second_joint_pid(std::string("{p: 1, i: ") + good + ", d: 1, i_clamp: 1}"));
   }
   expect_refused(write(kArm + kSecondJoint + "  pid: {p: 1, p: 2}\n"), planar(), 8, "appears twice");
+  expect_refused(write(kArm + kSecondJoint + "  pid: {p: 1, i: 1, d: 1.0e+308, i_clamp: 1}\n"), planar(), 8,
+                 "d = 1.0e+308 is beyond");
 }
 
 // ---- ROS 2 -----------------------------------------------------------------------------

@@ -68,6 +68,16 @@ TEST(CliErrors, SelfLoopJointInThePlanarUrdf) {
                    where, "both link 'R'");
 }
 
+// Issue 19 #5: K_D 1e308 made the conditions' bounds NaN (exit 4, no file named).
+TEST(CliErrors, GainBeyondThePhysicalCap) {
+  const ScratchDir dir;
+  const std::string text = "K_P: 100\nK_I: 10\nK_D: 1e308\n";
+  const auto gains = dir.write("gains.yaml", text);
+  expect_bad_input(run_fbverify(dir, "--certify " + quoted(gains) + " --model " + quoted(shipped_model("planar/model.yaml")) +
+                                         " --max-boxes 50 --time-limit 0"),
+                   gains.string() + ":3:", "K_D = 1e308 is beyond");
+}
+
 TEST(CliErrors, PayloadOutsideItsRange) {
   const ScratchDir dir;
   const auto model = shipped_model("rover/model-payload.yaml");

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <limits>
 #include <random>
 
 namespace fbv {
@@ -71,6 +72,17 @@ TEST(SymmetricEigenBounds, IntervalCholeskyRejectsIndefiniteMembers) {
   EXPECT_FALSE(certainly_positive_definite(a));
   a(0, 1) = a(1, 0) = Interval(0.5, 0.9);
   EXPECT_TRUE(certainly_positive_definite(a));
+}
+
+// Issue 19 #5: the symmetric part of a gain of 1e308 overflowed to [DBL_MAX, inf], and the
+// bisection between an attained value and the infinite Gershgorin bound computed inf - inf.
+TEST(SymmetricEigenBounds, OverflowedEntriesGiveBoundsNotNaN) {
+  RoundingScope rounding;
+  const IntervalMatrixX s = symmetric_part(IntervalMatrixX::Identity(2, 2) * Interval(1e308));
+  ASSERT_EQ(s(0, 0).upper(), std::numeric_limits<double>::infinity());
+  const EigenvalueBounds b = symmetric_eigenvalue_bounds(s, 30);
+  EXPECT_LE(b.min_lower, 1e308);  // the spectrum is {1e308}: both sides still enclose it
+  EXPECT_GE(b.max_upper, 1e308);
 }
 
 TEST(SymmetricEigenBounds, SymmetricPartOfNonSymmetricMatrix) {

@@ -15,7 +15,8 @@
 //
 // What is bad input (InputError) and what is a finding (LintFinding) is decided by one rule:
 // input the theorem cannot even be stated for is an error (wrong sizes, non-symmetric or
-// non-finite gains, an active joint without gains, two controllers for one joint, a controller
+// non-finite gains, gains or alpha beyond 1e12 in magnitude or alpha below 1e-12 (the
+// conditions' bounds would overflow), an active joint without gains, two controllers for one joint, a controller
 // that is not a joint-space position PID commanding torque on an active joint); gains the
 // theorem can be stated for but that will fail its conditions (a K_I that is only positive
 // semidefinite, K_I = 0) load, with a warning: the verdict "not certified" belongs to the
