@@ -195,8 +195,9 @@ void add_certify_options(CLI::App* cmd) {
   cmd->add_flag("--max-payload", g_args.max_payload, "largest payload mass upper end that certifies (bisection)");
   cmd->add_flag("--sweep-domain", g_args.sweep_domain, "largest scale of the passive box that certifies (bisection)");
   cmd->add_option("--tolerance", g_args.tolerance, "bisection tolerance of the sweeps (default: 1% of the range)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--sweep-max", g_args.sweep_max, "--sweep-domain searches s in (0, this] (default 1)")->check(CLI::PositiveNumber);
+      ->check(positive_number("the bisection tolerance, in the swept quantity's unit"));
+  cmd->add_option("--sweep-max", g_args.sweep_max, "--sweep-domain searches s in (0, this] (default 1)")
+      ->check(positive_number("the largest scale of the passive box"));
 }
 
 }  // namespace

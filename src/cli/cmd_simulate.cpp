@@ -9,7 +9,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <cstdint>
 #include <iostream>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
@@ -451,17 +453,20 @@ void register_simulate(CLI::App& app, CommandRunner& runner) {
   static SimulateArgs args;
   cmd->add_option("gains", args.gains, "gains file (fbverify or ROS control YAML; needs alpha)")->required();
   cmd->add_option("--model", args.model, "model file (default: the gains file's `model:`)");
-  cmd->add_option("--targets", args.targets, "number of target configurations (default 36)")->check(CLI::PositiveNumber);
-  cmd->add_option("--duration", args.duration, "simulated seconds per move (default 10)")->check(CLI::PositiveNumber);
+  cmd->add_option("--targets", args.targets, "number of target configurations (default 36)")
+      ->check(whole_number(1, std::numeric_limits<int>::max(), "target configurations"));
+  cmd->add_option("--duration", args.duration, "simulated seconds per move (default 10)")
+      ->check(positive_number("simulated seconds per move"));
   cmd->add_option("--detune", args.detune, "scale K_D by this factor (the paper's \"not tuned\": 0.074)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--time-step", args.time_step, "RK4 step, s (default 0.0002)")->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", args.seed, "seed of the targets (default 1)");
+      ->check(non_negative_number("a factor on K_D"));
+  cmd->add_option("--time-step", args.time_step, "RK4 step, s (default 0.0002)")->check(positive_number("the RK4 step, s"));
+  cmd->add_option("--seed", args.seed, "seed of the targets (default 1)")
+      ->check(whole_number(0, std::numeric_limits<std::uint64_t>::max(), "a seed"));
   cmd->add_option("--csv", args.csv, "write one CSV per move (time series) into this folder");
   cmd->add_option("--svg", args.svg, "write Fig. 6-style plots PREFIX-joints.svg and PREFIX-base.svg");
   cmd->add_option("--title", args.title, "title of the plots (default: model name and K_D factor)");
   cmd->add_option("--sample-period", args.sample_period, "time between the CSV rows and plot points, s (default 0.01)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number("seconds between samples"));
   cmd->add_option("--integral-start", args.integral_start,
                   "a_hat: a^(0) = 0, the paper's (default); pid: the PID integral (6) starts at 0")
       ->transform(CLI::CheckedTransformer(std::map<std::string, IntegralStart>{
@@ -472,13 +477,13 @@ void register_simulate(CLI::App& app, CommandRunner& runner) {
   auto* from_region = cmd->add_option("--from-region", args.from_region,
                                       "instead: simulate N initial states sampled in the region of `fbverify region` "
                                       "and check V (15) and convergence along each")
-                          ->check(CLI::PositiveNumber);
+                          ->check(whole_number(1, std::numeric_limits<int>::max(), "initial states"));
   cmd->add_option("--region-json", args.region_json, "with --from-region: the region.json of `fbverify region --out` "
                                                      "(default: computed here)")
       ->needs(from_region);
   cmd->add_option("--level", args.level, "with --from-region: sample the sublevel set at this level instead "
                                          "(NOT a proven region above the sound level)")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number("a level of V"))
       ->needs(from_region);
   add_search_options(cmd, args.search);  // when --from-region computes the region
   for (const char* other : {"--targets", "--detune", "--csv", "--svg", "--check-step", "--integral-start", "--verbose"})

@@ -129,9 +129,11 @@ void register_tune(CLI::App& app, CommandRunner& runner) {
   static TuneArgs args;
   auto* cmd = app.add_subcommand("tune", "the alpha range (50), gain bounds from (46)-(47), and a suggested gains file");
   cmd->add_option("model", args.model, "model file (YAML)")->required();
-  cmd->add_option("--alpha", args.alpha, "alpha (default: chosen by fbverify inside the range)")->check(CLI::PositiveNumber);
-  cmd->add_option("--ki", args.k_I, "K_I = k_I * identity (default: alpha (alpha^2 lambda_max(H) + k_g))");
-  cmd->add_option("--margin", args.margin, "safety margin above each bound (default 0.1: 10%)")->check(CLI::PositiveNumber);
+  cmd->add_option("--alpha", args.alpha, "alpha (default: chosen by fbverify inside the range)")->check(positive_number("alpha"));
+  cmd->add_option("--ki", args.k_I, "K_I = k_I * identity (default: alpha (alpha^2 lambda_max(H) + k_g))")
+      ->check(positive_number("k_I, with K_I = k_I * identity"));
+  cmd->add_option("--margin", args.margin, "safety margin above each bound (default 0.1: 10%)")
+      ->check(positive_number("the relative margin above each bound"));
   cmd->add_option("--out", args.out, "write the suggested gains file (model: relative to it)");
   cmd->add_option("--figures", args.figures, "write tune-kd.svg, tune-kp.svg and their .csv data to this folder");
   add_search_options(cmd, args.search);

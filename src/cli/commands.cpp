@@ -2,7 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <charconv>
+#include <cmath>
 #include <iostream>
+#include <limits>
+#include <optional>
 
 #include "fbv/certify/conditions.hpp"
 #include "fbv/certify/gains.hpp"
@@ -36,19 +40,62 @@ int run_selected(CLI::App& app) {
   return g_runner();
 }
 
+namespace {
+
+// `expects` describes the accepted values; `accepts` sees the text as a number, when it is one.
+CLI::Validator number_check(const std::string& expects, const std::function<bool(const std::string&)>& accepts) {
+  return CLI::Validator(
+      [expects, accepts](std::string& text) {
+        return accepts(text) ? std::string() : "expects " + expects + ", not '" + text + "'";
+      },
+      expects);
+}
+
+std::optional<double> finite_number(const std::string& text) {
+  double x = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), x);
+  if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(x)) return std::nullopt;
+  return x;
+}
+
+}  // namespace
+
+CLI::Validator positive_number(const std::string& what) {
+  return number_check("a number > 0 (" + what + ")", [](const std::string& t) {
+    const auto x = finite_number(t);
+    return x && *x > 0;
+  });
+}
+
+CLI::Validator non_negative_number(const std::string& what) {
+  return number_check("a number >= 0 (" + what + ")", [](const std::string& t) {
+    const auto x = finite_number(t);
+    return x && *x >= 0;
+  });
+}
+
+CLI::Validator whole_number(std::uint64_t min, std::uint64_t max, const std::string& what) {
+  return number_check(fmt::format("a whole number >= {} ({})", min, what), [min, max](const std::string& t) {
+    std::uint64_t n = 0;
+    const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), n);
+    return ec == std::errc() && end == t.data() + t.size() && n >= min && n <= max;
+  });
+}
+
 void add_search_options(CLI::App* cmd, SearchArgs& a) {
   cmd->add_option("--gap", a.gap, fmt::format("target relative gap per constant (default {:g})", a.gap))
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number("a relative gap"));
   cmd->add_option("--time-limit", a.time_limit,
                   a.time_limit > 0 ? fmt::format("seconds per constant (default {:g}; 0: none)", a.time_limit)
                                    : std::string("seconds per constant (default: none)"))
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_number("seconds per constant; 0: none"));
   cmd->add_option("--max-boxes", a.max_boxes,
                   fmt::format("boxes per constant (default {}); the same budget gives the same constants on any "
                               "machine, unlike --time-limit",
                               a.max_boxes))
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--threads", a.threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
+      ->check(whole_number(1, std::numeric_limits<std::size_t>::max(), "boxes per constant"));
+  cmd->add_option("--threads", a.threads, "worker threads (default: all cores)")
+      ->check(whole_number(0, std::numeric_limits<int>::max(), "worker threads; 0: all cores"));
   cmd->add_flag("--quiet", a.quiet, "no progress line");
 }
 

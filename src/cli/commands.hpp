@@ -2,6 +2,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <nlohmann/json.hpp>
@@ -20,6 +21,14 @@ int run_selected(CLI::App& app);
 
 // Runs a command body, mapping input errors to exit code 3 with a one-line message.
 int guarded(const std::function<int()>& body);
+
+// Checks of numeric options whose messages say what the option expects ("--max-boxes: expects a
+// whole number >= 1 (boxes per constant), not 'nan'"); nan and inf are refused, which CLI11's
+// PositiveNumber is not (every comparison with nan is false). `what` names the quantity.
+CLI::Validator positive_number(const std::string& what);
+CLI::Validator non_negative_number(const std::string& what);
+// `max`: what the option's type holds (a larger number is refused with the same message).
+CLI::Validator whole_number(std::uint64_t min, std::uint64_t max, const std::string& what);
 
 // The search options shared by `constants`, `certify` and `tune`: --gap, --time-limit,
 // --max-boxes, --threads, --quiet (the defaults are the values the struct holds when registered).

@@ -78,6 +78,33 @@ TEST(CliErrors, GainBeyondThePhysicalCap) {
                    gains.string() + ":3:", "K_D = 1e308 is beyond");
 }
 
+// Issue 19 #8: every numeric option says what it expects, and nan or inf is no number.
+TEST(CliErrors, NumericOptionsSayWhatTheyExpect) {
+  const ScratchDir dir;
+  const std::string model = quoted(shipped_model("planar/model.yaml"));
+  const std::pair<std::string, std::string> cases[] = {
+      {"--max-boxes nan", "--max-boxes: expects a whole number >= 1 (boxes per constant), not 'nan'"},
+      {"--max-boxes 0", "--max-boxes: expects a whole number >= 1"},
+      {"--max-boxes 1.5", "boxes per constant"},
+      {"--threads nan", "--threads: expects a whole number >= 0 (worker threads; 0: all cores), not 'nan'"},
+      {"--threads 99999999999", "--threads: expects a whole number >= 0"},
+      {"--threads -1", "--threads: expects"},
+      {"--gap nan", "--gap: expects a number > 0 (a relative gap), not 'nan'"},
+      {"--time-limit inf", "--time-limit: expects a number >= 0"},
+      {"--time-limit -1", "--time-limit: expects a number >= 0"},
+  };
+  for (const auto& [option, says] : cases) {
+    SCOPED_TRACE(option);
+    const auto r = run_fbverify(dir, "constants " + model + " " + option);
+    EXPECT_EQ(r.exit_code, exit_code::kBadInput) << r.err;
+    EXPECT_NE(r.err.find(says), std::string::npos) << r.err;
+    EXPECT_EQ(r.out, "");
+  }
+  const auto tune = run_fbverify(dir, "tune " + model + " --alpha nan");
+  EXPECT_EQ(tune.exit_code, exit_code::kBadInput);
+  EXPECT_NE(tune.err.find("--alpha: expects a number > 0 (alpha), not 'nan'"), std::string::npos) << tune.err;
+}
+
 TEST(CliErrors, PayloadOutsideItsRange) {
   const ScratchDir dir;
   const auto model = shipped_model("rover/model-payload.yaml");
