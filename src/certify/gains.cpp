@@ -11,8 +11,8 @@
 #include <array>
 #include <limits>
 #include <map>
-#include <regex>
 #include <set>
+#include <string_view>
 
 #include "fbv/io/yaml_input.hpp"
 #include "fbv/linalg/symmetric_eigen_bounds.hpp"
@@ -362,7 +362,12 @@ RosController controller(std::string name, const YAML::Node& key, const YAML::No
 struct RosFile {
   std::vector<RosController> ros1, ros2;
   std::map<std::string, std::pair<std::string, YAML::Node>> ros2_types;  // from controller_manager
+  std::size_t mappings = 0;  // visited by collect
 };
+
+// A YAML alias is a second path to the same mapping, and collect follows every path: ten levels
+// of ten aliases each are 10^10 visits. A controller configuration has a few hundred mappings.
+constexpr std::size_t kMaxRosMappings = 100000;
 
 // The controller manager's `NAME: {type: ...}` entries.
 void collect_declared_types(const Context& c, const YAML::Node& manager, RosFile& f) {
@@ -376,6 +381,10 @@ void collect_declared_types(const Context& c, const YAML::Node& manager, RosFile
 // ROS 2 node (`controller_manager` declares the types), a map with `type:`, `joint:` or `joints:`
 // a ROS 1 controller, and a `gains:` block the ROS 2 parameters of a controller without its node.
 void collect(const Context& c, const YAML::Node& map, const std::string& prefix, RosFile& f) {
+  if (++f.mappings > kMaxRosMappings)
+    throw c.in.error(map, fmt::format("more than {} mappings to search for controllers (YAML aliases count each time "
+                                      "they are used): this is not a controller configuration",
+                                      kMaxRosMappings));
   c.reject_duplicate_keys(map);
   for (const auto& kv : map) {
     const std::string key = c.in.key(kv.first);
@@ -485,11 +494,37 @@ void check_controller_type(Context& c, const Dialect& d, const RosController& ct
 
 // PyYAML (YAML 1.1), which loads ROS 1 parameters, reads "1e5", "1.0e5" and "-.5" as strings
 // (a float needs a digit before the dot, or a dot alone, and a signed exponent) and "010" as
-// octal 8: the controller would not get the number written.
-bool ros1_reads_as_written(const std::string& decimal) {
-  static const std::regex number(
-      R"([-+]?(0|[1-9][0-9]*)|[-+]?[0-9]+\.[0-9]*([eE][-+][0-9]+)?|\.[0-9]+([eE][-+][0-9]+)?)");
-  return std::regex_match(decimal, number);
+// octal 8: the controller would not get the number written. What it reads as a number is
+//   [-+]?(0|[1-9][0-9]*) | [-+]?[0-9]+\.[0-9]*([eE][-+][0-9]+)? | \.[0-9]+([eE][-+][0-9]+)?
+// matched by hand: libstdc++'s std::regex recurses once per character, and a 5 MB decimal
+// overflowed the stack.
+bool ros1_reads_as_written(std::string_view s) {
+  std::size_t i = 0;
+  const auto digits = [&] {
+    const std::size_t from = i;
+    while (i < s.size() && s[i] >= '0' && s[i] <= '9') ++i;
+    return i - from;
+  };
+  const bool sign = !s.empty() && (s[0] == '+' || s[0] == '-');
+  i = sign;
+  if (i < s.size() && s[i] == '.') {
+    ++i;
+    if (sign || digits() == 0) return false;
+  } else {
+    const std::size_t first = i, n = digits();
+    if (n == 0) return false;
+    if (i == s.size()) return n == 1 || s[first] != '0';  // an integer; a leading 0 is octal
+    if (s[i] != '.') return false;
+    ++i;
+    digits();
+  }
+  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+    ++i;
+    if (i == s.size() || (s[i] != '+' && s[i] != '-')) return false;
+    ++i;
+    if (digits() == 0) return false;
+  }
+  return i == s.size();
 }
 
 // A number as ROS reads it: a plain (unquoted) YAML decimal, or for clamps also +-.inf. Text ROS

@@ -483,4 +483,23 @@ TEST(RosGains, MixedOrUnrecognisedFilesAreBadInput) {
   expect_refused(write("publish_rate: 30\nsomething: {else: 1}\n"), planar(), 1, "not a gains file");
 }
 
+// Found by fuzzing: the controller search followed every alias of a mapping, ten levels of ten
+// aliases each (10^10 visits) never ended.
+TEST(RosGains, AliasesThatMultiplyTheMappingsAreBadInput) {
+  std::string yaml = "l0: &l0 {x: 1}\n";
+  for (int level = 1; level <= 10; ++level) {
+    yaml += "l" + std::to_string(level) + ": &l" + std::to_string(level) + " {";
+    for (int k = 0; k < 10; ++k) yaml += (k ? ", k" : "k") + std::to_string(k) + ": *l" + std::to_string(level - 1);
+    yaml += "}\n";
+  }
+  expect_refused(write(yaml), planar(), 0, "more than 100000 mappings");
+}
+
+// Found by probing: ROS 1's number check was a std::regex, which recursed per character and
+// overflowed the stack on a 5 MB decimal.
+TEST(Ros1Gains, LongDecimalsAreCheckedWithoutRecursion) {
+  const Gains g = second_joint_pid("{p: 1." + std::string(5'000'000, '0') + "1, i: 1, d: 1, i_clamp: 1}");
+  EXPECT_TRUE(g.K_P(1, 1).contains(1.0));
+}
+
 }  // namespace
