@@ -86,17 +86,12 @@ class Context {
   }
 };
 
-// Physical gains lie far below this (the rover's K_P is 85 N m/rad). Above it the conditions'
-// products (alpha^2 lambda_max(H), K_I/alpha, the Gershgorin sums of the eigenvalue bounds)
-// overflow the doubles into inf - inf, and such a bound decides nothing.
-constexpr double kMaxGain = 1e12;
-
 // `value`, read at `node` for the gain `what`, if its magnitude is physical.
 Interval physical_gain(const Context& c, const YAML::Node& node, const Interval& value, const std::string& what) {
-  if (value.magnitude() > kMaxGain)
+  if (value.magnitude() > kMaxGainMagnitude)
     throw c.in.error(node, fmt::format("{} = {} is beyond {:g} in magnitude, far above any physical gain, and the "
                                        "conditions' bounds would overflow: give the gain in SI units (N m/rad, N/m)",
-                                       what, c.in.text(node), kMaxGain));
+                                       what, c.in.text(node), kMaxGainMagnitude));
   return value;
 }
 
@@ -257,11 +252,11 @@ Gains read_fbverify(Context& c) {
   g.format = "fbverify";
   if (const YAML::Node a = root["alpha"]) {
     g.alpha = gain_number(c, a, "alpha");
-    if (!certainly_gt(*g.alpha, Interval(1.0 / kMaxGain)))
+    if (!certainly_gt(*g.alpha, Interval(1.0 / kMaxGainMagnitude)))
       throw c.in.error(a, fmt::format("alpha must be positive, and above {:g} (it weighs the cross term of the Lyapunov "
                                       "function, and K_I/alpha would overflow); leave it out to let fbverify search the "
                                       "valid range",
-                                      1.0 / kMaxGain));
+                                      1.0 / kMaxGainMagnitude));
   }
   if (const YAML::Node m = root["model"]) {
     const std::filesystem::path named = c.in.relative_path(m);

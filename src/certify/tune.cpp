@@ -115,22 +115,33 @@ Tuning tune(const ConditionConstants& c, const TuneRequest& request) {
     t.alpha_chosen = true;
   }
 
+  // The suggestion is a gains file, which may hold no gain beyond kMaxGainMagnitude (a large
+  // --ki or --margin, or constants of a model whose numbers are huge, would ask for one).
+  const auto suggested = [&](double x, const char* what) {
+    if (!(x <= kMaxGainMagnitude))
+      throw InputError({request.k_I ? "--ki" : "--margin"},
+                       fmt::format("the suggested {} would be {:.6g}, beyond the {:g} a gains file may hold: lower {}",
+                                   what, x, kMaxGainMagnitude, request.k_I ? "--ki or --margin" : "--margin"));
+    return decimal_at_least(x);
+  };
   if (request.k_I) {
     if (!(*request.k_I > 0.0))
       throw InputError({"--ki"}, fmt::format("k_I = {} must be positive: (45) needs K_I positive definite", *request.k_I));
+    if (*request.k_I > kMaxGainMagnitude)
+      throw InputError({"--ki"}, fmt::format("k_I = {} is beyond the {:g} a gains file may hold", *request.k_I, kMaxGainMagnitude));
     t.k_I = as_written(*request.k_I);
   } else {
-    t.k_I = decimal_at_least(default_k_I(c, t.alpha.value).upper());
+    t.k_I = suggested(default_k_I(c, t.alpha.value).upper(), "k_I");
     t.k_I_chosen = true;
   }
 
   t.bounds = gain_bounds(c, t.alpha.value, t.k_I.value);
-  const auto above = [&](const Interval& bound) {
+  const auto above = [&](const Interval& bound, const char* what) {
     RoundingScope rounding;
-    return decimal_at_least((bound * Interval(1.0 + request.margin)).upper());
+    return suggested((bound * Interval(1.0 + request.margin)).upper(), what);
   };
-  t.K_P = above(t.bounds.K_P);
-  t.K_D = above(t.bounds.K_D);
+  t.K_P = above(t.bounds.K_P, "K_P");
+  t.K_D = above(t.bounds.K_D, "K_D");
   return t;
 }
 

@@ -2,7 +2,9 @@
 // enclosures over a box (--box).
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <iostream>
 #include <sstream>
 #include <nlohmann/json.hpp>
@@ -98,6 +100,20 @@ nlohmann::json evaluate_all(const RobotModel& robot, const ModelTpl<M>& rigid, c
   return j;
 }
 
+// inf or nan in H, g, ... is no value to print: the model's numbers overflowed (a mass of 1e308)
+// or a suspension expression left its domain at this state.
+void require_finite(const nlohmann::json& j, const RobotModel& robot) {
+  const std::function<bool(const nlohmann::json&)> finite = [&](const nlohmann::json& v) {
+    return v.is_number() ? std::isfinite(v.get<double>()) : std::all_of(v.begin(), v.end(), finite);  // arrays
+  };
+  for (const char* key : {"H", "g", "dg_dx", "Cqd", "K_s", "B_s"})
+    if (!finite(j[key]))
+      throw InputError({robot.model_file.string()},
+                       fmt::format("{} is not finite here: the model's numbers (masses, inertias, lengths, gravity) "
+                                   "overflow double arithmetic, or a suspension expression is undefined at this state",
+                                   key));
+}
+
 std::string format_value(const nlohmann::json& v) {
   if (v.is_array()) return fmt::format("[{:.10g}, {:.10g}]", v[0].get<double>(), v[1].get<double>());
   return fmt::format("{:.10g}", v.get<double>());
@@ -187,6 +203,7 @@ int eval(const EvalArgs& a) {
     const ModelTpl<double> point = robot.rigid.cast<double>();
     j = evaluate_all<double>(robot, point, x, xd);
   }
+  require_finite(j, robot);
   if (a.json) {
     j.erase("box");
     std::cout << j.dump(2) << "\n";

@@ -1,8 +1,12 @@
 #include "fbv/constants/constants.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+
+#include "fbv/io/input_error.hpp"
 
 namespace fbv {
 
@@ -126,25 +130,35 @@ ConstantsReport compute_constants(const RobotModel& robot, const ConstantsOption
     return names.empty() || std::find(names.begin(), names.end(), name) != names.end();
   };
   auto& out = report.constants;
-  if (wanted("lambda_max_H")) out.push_back(lambda_max_H(robot, options));
-  if (wanted("lambda_min_H")) out.push_back(lambda_min_H(robot, options));
-  if (wanted("max_norm_g")) out.push_back(max_norm_g(robot, options));
-  if (wanted("k_g")) out.push_back(k_g(robot, options));
-  if (wanted("k_C")) out.push_back(k_C(robot, options));
+  // A proven bound that left the doubles bounds nothing a condition can use and is no result to
+  // print: the model's numbers (a mass of 1e308) overflow the dynamics.
+  const auto add = [&](CertifiedConstant c) {
+    if (!std::isfinite(c.conservative()) || std::isnan(c.lower) || std::isnan(c.upper))
+      throw InputError({robot.model_file.string()},
+                       fmt::format("the proven bound of {} is {}: the model's numbers (masses, inertias, lengths, gravity, "
+                                   "suspension) overflow double arithmetic; check their units",
+                                   c.name, c.conservative()));
+    out.push_back(std::move(c));
+  };
+  if (wanted("lambda_max_H")) add(lambda_max_H(robot, options));
+  if (wanted("lambda_min_H")) add(lambda_min_H(robot, options));
+  if (wanted("max_norm_g")) add(max_norm_g(robot, options));
+  if (wanted("k_g")) add(k_g(robot, options));
+  if (wanted("k_C")) add(k_C(robot, options));
   if (robot.n_passive > 0) {
-    if (wanted("k_K")) out.push_back(k_K(robot, options));
-    if (wanted("k_B")) out.push_back(k_B(robot, options));
+    if (wanted("k_K")) add(k_K(robot, options));
+    if (wanted("k_B")) add(k_B(robot, options));
     const bool ball_minima = wanted("min_lambda_min_K_s") || wanted("min_lambda_min_B_s");
     if (wanted("k_x") || ball_minima) {
-      out.push_back(k_x(robot, options));
+      add(k_x(robot, options));
       const Interval k_x_enclosure(out.back().lower, out.back().upper);
-      if (wanted("min_lambda_min_K_s")) out.push_back(min_lambda_min_K_s(robot, k_x_enclosure, options));
-      if (wanted("min_lambda_min_B_s")) out.push_back(min_lambda_min_B_s(robot, k_x_enclosure, options));
+      if (wanted("min_lambda_min_K_s")) add(min_lambda_min_K_s(robot, k_x_enclosure, options));
+      if (wanted("min_lambda_min_B_s")) add(min_lambda_min_B_s(robot, k_x_enclosure, options));
     }
-    if (wanted("max_lambda_max_K_s")) out.push_back(max_lambda_max_K_s(robot, options));
-    if (wanted("max_lambda_max_B_s")) out.push_back(max_lambda_max_B_s(robot, options));
+    if (wanted("max_lambda_max_K_s")) add(max_lambda_max_K_s(robot, options));
+    if (wanted("max_lambda_max_B_s")) add(max_lambda_max_B_s(robot, options));
     for (const char* skew : {"max_skew_K_s", "max_skew_B_s"})
-      if (wanted(skew)) out.push_back(max_skew(robot, skew, options));
+      if (wanted(skew)) add(max_skew(robot, skew, options));
   }
   return report;
 }

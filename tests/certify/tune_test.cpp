@@ -137,6 +137,23 @@ TEST(Tune, StraddlingOrUnprovenConstantsLeaveTheRangeUndecided) {
   EXPECT_NE(t.why.find("k_x"), std::string::npos);
 }
 
+// Found by the audit of issue 19 #5: --margin 1e308 made the suggested K_P infinite, and
+// decimal_at_least(inf) cast inf to an integer (undefined behaviour, then a string of -2^31 zeros).
+TEST(Tune, RefusesSuggestionsBeyondWhatAGainsFileMayHold) {
+  const ConditionConstants c = point_constants();
+  const double alpha = tune(c, {}).alpha.value.midpoint();
+  // k_I/alpha alone puts K_P's bound at the cap: with the margin, above it.
+  for (const TuneRequest request : {TuneRequest{{}, {}, 1e308}, TuneRequest{{}, 1e13, 0.1},
+                                    TuneRequest{alpha, kMaxGainMagnitude * alpha, 0.1}}) {
+    try {
+      tune(c, request);
+      ADD_FAILURE() << "no error for k_I " << request.k_I.value_or(0) << ", margin " << request.margin;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("a gains file may hold"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(Tune, RefusesAnAlphaOutsideTheRangeAndANonPositiveKi) {
   const ConditionConstants c = point_constants();
   const AlphaRange r = alpha_range(c);

@@ -78,6 +78,19 @@ TEST(CliErrors, GainBeyondThePhysicalCap) {
                    gains.string() + ":3:", "K_D = 1e308 is beyond");
 }
 
+// No inf or nan is printed as a result: masses whose sum overflows are refused where the
+// overflow shows, by eval at the state and by the constants' proven bounds.
+TEST(CliErrors, ModelWhoseNumbersOverflow) {
+  const ScratchDir dir;
+  const std::string urdf = replaced(replaced(std::string(kTinyUrdf), "<mass value=\"2.0\"/>", "<mass value=\"1.7e308\"/>"),
+                                    "<mass value=\"1.0\"/>", "<mass value=\"1.7e308\"/>");
+  const auto model = write_tiny_model(dir, kTinyModel, urdf);
+  expect_bad_input(run_fbverify(dir, "eval " + quoted(model)), model.string() + ": ", "H is not finite here");
+  expect_bad_input(run_fbverify(dir, "eval " + quoted(model) + " --box pitch=0:0.1"), model.string() + ": ", "H is not finite here");
+  expect_bad_input(run_fbverify(dir, "constants " + quoted(model) + " --max-boxes 50 --time-limit 0 --quiet"), model.string() + ": ",
+                   "the proven bound of lambda_max_H is inf");
+}
+
 // Issue 19 #8: every numeric option says what it expects, and nan or inf is no number.
 TEST(CliErrors, NumericOptionsSayWhatTheyExpect) {
   const ScratchDir dir;

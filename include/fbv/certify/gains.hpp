@@ -33,6 +33,12 @@
 
 namespace fbv {
 
+// Physical gains lie far below this (the rover's K_P is 85 N m/rad). Above it the conditions'
+// products (alpha^2 lambda_max(H), K_I/alpha, the Gershgorin sums of the eigenvalue bounds)
+// overflow the doubles, and such a bound decides nothing: gains files may not hold larger gains
+// or alpha, nor an alpha below its inverse.
+inline constexpr double kMaxGainMagnitude = 1e12;
+
 // Something that would make the running controller differ from the certified one, or that the
 // user should know about; never silently ignored. Listed in reports.
 struct LintFinding {

@@ -87,7 +87,8 @@ ConstantProblem constant_problem(const RobotModel& robot, const std::string& nam
 const std::vector<std::string>& constant_names();
 
 // All constants, in dependency order (k_x before the eigenvalue bounds on ||x_p|| <= k_x), or
-// only those in `names` (plus k_x when a bound over ||x_p|| <= k_x is asked for).
+// only those in `names` (plus k_x when a bound over ||x_p|| <= k_x is asked for). Throws
+// InputError naming the model file when a proven bound is not finite (the model overflows).
 ConstantsReport compute_constants(const RobotModel& robot, const ConstantsOptions& options,
                                   const std::vector<std::string>& names = {});
 
