@@ -35,10 +35,11 @@ if(TARGET checker_tests)
   target_link_libraries(checker_tests PRIVATE TBB::tbb)
 endif()
 
-# The CLI tests run the built fbverify binary.
+# The CLI tests run the built fbverify binary, the corpus test on the fuzz seeds of tests/fuzz.
 if(TARGET cli_tests)
   add_dependencies(cli_tests fbverify)
-  target_compile_definitions(cli_tests PRIVATE FBV_BINARY="$<TARGET_FILE:fbverify>")
+  target_compile_definitions(cli_tests PRIVATE FBV_BINARY="$<TARGET_FILE:fbverify>"
+    FBV_FUZZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FBV_FUZZ_SEED_DIR="${PROJECT_BINARY_DIR}/fuzz-seeds")
 endif()
 
 # The constants' soundness tests run `fbverify eval` at a witness.

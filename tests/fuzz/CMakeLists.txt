@@ -1,0 +1,42 @@
+# Fuzzing harnesses: libFuzzer entry points that call the library (never the CLI), one line each
+# below: harness NAME is NAME_fuzz.cpp, followed by the globs (in the source tree) of its seeds.
+# The seeds are copied into <build>/fuzz-seeds/NAME beside the committed seeds/NAME (small
+# hand-made inputs and the fuzzer's findings kept as regressions). With FBV_FUZZ (clang) each
+# harness is a libFuzzer binary fuzz_NAME (scripts/fuzz.sh runs them); otherwise a replay binary
+# and a test, fuzz_replay_NAME, that runs every seed through it.
+set(FBV_FUZZ_SEED_DIR ${PROJECT_BINARY_DIR}/fuzz-seeds)
+if(FBV_FUZZ)
+  add_custom_target(fuzzers)
+endif()
+
+function(fbv_fuzz_harness name)
+  set(seeds)
+  foreach(pattern IN LISTS ARGN)
+    file(GLOB found CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/${pattern})
+    list(APPEND seeds ${found})
+  endforeach()
+  foreach(seed IN LISTS seeds)
+    string(REPLACE "/" "-" flat ${seed})  # models/planar/model.yaml -> models-planar-model.yaml
+    configure_file(${PROJECT_SOURCE_DIR}/${seed} ${FBV_FUZZ_SEED_DIR}/${name}/${flat} COPYONLY)
+  endforeach()
+  if(FBV_FUZZ)
+    add_executable(fuzz_${name} ${name}_fuzz.cpp)
+    target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+    add_dependencies(fuzzers fuzz_${name})
+    set(target fuzz_${name})
+  else()
+    add_executable(fuzz_${name}_replay ${name}_fuzz.cpp replay_main.cpp)
+    add_test(NAME fuzz_replay_${name}
+             COMMAND fuzz_${name}_replay ${FBV_FUZZ_SEED_DIR}/${name} ${CMAKE_CURRENT_SOURCE_DIR}/seeds/${name})
+    set_tests_properties(fuzz_replay_${name} PROPERTIES ENVIRONMENT "FBV_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+    set(target fuzz_${name}_replay)
+  endif()
+  target_link_libraries(${target} PRIVATE fbv)
+  target_compile_definitions(${target} PRIVATE FBV_FUZZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endfunction()
+
+fbv_fuzz_harness(model models/*/model*.yaml)
+fbv_fuzz_harness(urdf models/*/*.urdf)
+fbv_fuzz_harness(gains models/*/gains*.yaml tests/certify/data/*.yaml)
+# A certificate-reader harness (certificate_fuzz.cpp) is one more line:
+#   fbv_fuzz_harness(certificate proofs/*.cert.json)
