@@ -13,6 +13,7 @@ packages=(
   libmpfr-dev libmpfi-dev libgmp-dev
   liborocos-kdl-dev libmujoco-dev libnlopt-dev
   jq  # scripts/simulation-docs.sh, scripts/paper-reproduction.sh
+  clang-14 libclang-rt-14-dev  # scripts/fuzz.sh: libFuzzer and clang's sanitizer runtimes
 )
 
 if [ "$(id -u)" -ne 0 ]; then

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# The sanitizer job (.ci/run runs it after the Release suite): GCC with AddressSanitizer and
+# UndefinedBehaviorSanitizer (FBV_SANITIZE, build-asan/, the Release FP flags) on the code that
+# reads input: the model tests, the gains tests, the CLI's bad-input tests, every fuzz corpus
+# replayed through the harnesses, and the corpora through the CLI. The suites that are not about
+# input (dynamics, constants, simulation, ...) are not built, nor the checker's: replaying a
+# certificate re-evaluates every box of its covers, 500 s a test under ASan.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+# -O1 -g1: what ASan's reports need (inlining kept in check, line numbers), at about half the
+# compile time of -O2 -g; the FP flags come from the project as in every build.
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="-O1 -g1" -DFBV_SANITIZE=ON \
+  -DFBV_BUILD_BENCHMARKS=OFF >/dev/null
+cmake --build build-asan -j"$(nproc)" --target fbverify model_tests certify_tests cli_tests \
+  fuzz_model_replay fuzz_urdf_replay fuzz_gains_replay
+tests=(
+  'Expression|ModelErrors|PayloadErrors|PayloadModel|PayloadRover|LinkOverride|RoverModel|PlanarClosedForm|MujocoOracle'  # tests/model
+  'FbverifyGains|Ros1Gains|Ros2Gains|RosGains'                                           # tests/certify/gains_test
+  'CliErrors|CliEval|FuzzCorpusCli'                                                      # tests/cli
+  '^fuzz_replay_'                                                                        # tests/fuzz
+)
+regex=$(IFS='|'; echo "${tests[*]}")
+# -fno-sanitize-recover=undefined and ASan's defaults make the first report fail its test.
+UBSAN_OPTIONS=print_stacktrace=1 ctest --test-dir build-asan -R "$regex" --output-on-failure -j"$(nproc)" --timeout 1800
