@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cfenv>
 #include <cmath>
 #include <functional>
 #include <iostream>
@@ -100,18 +101,24 @@ nlohmann::json evaluate_all(const RobotModel& robot, const ModelTpl<M>& rigid, c
   return j;
 }
 
-// inf or nan in H, g, ... is no value to print: the model's numbers overflowed (a mass of 1e308)
-// or a suspension expression left its domain at this state.
-void require_finite(const nlohmann::json& j, const RobotModel& robot) {
+// inf or nan in H, g, ... is no value to print: the model's numbers or the state overflowed (a
+// mass of 1e308, a velocity of 1e300), or a suspension expression left its domain there. At a
+// point the values are doubles computed rounding upward, where an overflow towards -inf stops at
+// -DBL_MAX: `overflowed` (the FP overflow or invalid flag) tells it where the value cannot.
+void require_finite(const nlohmann::json& j, const RobotModel& robot, bool overflowed) {
   const std::function<bool(const nlohmann::json&)> finite = [&](const nlohmann::json& v) {
     return v.is_number() ? std::isfinite(v.get<double>()) : std::all_of(v.begin(), v.end(), finite);  // arrays
   };
+  const auto refuse = [&](const std::string& what) {
+    return InputError({robot.model_file.string()},
+                      fmt::format("{} is not finite here: the model's numbers (masses, inertias, lengths, gravity) or "
+                                  "the --state, --velocity or --box given overflow double arithmetic, or a suspension "
+                                  "expression is undefined there",
+                                  what));
+  };
   for (const char* key : {"H", "g", "dg_dx", "Cqd", "K_s", "B_s"})
-    if (!finite(j[key]))
-      throw InputError({robot.model_file.string()},
-                       fmt::format("{} is not finite here: the model's numbers (masses, inertias, lengths, gravity) "
-                                   "overflow double arithmetic, or a suspension expression is undefined at this state",
-                                   key));
+    if (!finite(j[key])) throw refuse(key);
+  if (overflowed) throw refuse("a value");
 }
 
 std::string format_value(const nlohmann::json& v) {
@@ -179,6 +186,7 @@ int eval(const EvalArgs& a) {
   const int n = robot.nq();
   RoundingScope rounding;
   nlohmann::json j;
+  bool overflowed = false;
   if (!a.box.empty()) {
     if (!a.state.empty()) throw InputError({"--box"}, "give either --state or --box, not both");
     VectorX<Interval> x(n), xd(n);
@@ -201,9 +209,11 @@ int eval(const EvalArgs& a) {
       for (const auto& [i, text] : parse_assignments(robot, a.velocity, "--velocity"))
         xd[i] = parse_number(text, "--velocity").midpoint();
     const ModelTpl<double> point = robot.rigid.cast<double>();
+    std::feclearexcept(FE_OVERFLOW | FE_INVALID);
     j = evaluate_all<double>(robot, point, x, xd);
+    overflowed = std::fetestexcept(FE_OVERFLOW | FE_INVALID);
   }
-  require_finite(j, robot);
+  require_finite(j, robot, overflowed);
   if (a.json) {
     j.erase("box");
     std::cout << j.dump(2) << "\n";

@@ -89,6 +89,12 @@ TEST(CliErrors, ModelWhoseNumbersOverflow) {
   expect_bad_input(run_fbverify(dir, "eval " + quoted(model) + " --box pitch=0:0.1"), model.string() + ": ", "H is not finite here");
   expect_bad_input(run_fbverify(dir, "constants " + quoted(model) + " --max-boxes 50 --time-limit 0 --quiet"), model.string() + ": ",
                    "the proven bound of lambda_max_H is inf");
+  const ScratchDir tiny;
+  // C(x, xd) xd of a velocity of 1e300 overflows towards -inf, which rounding upward stops at -DBL_MAX.
+  const auto valid = write_tiny_model(tiny);
+  expect_bad_input(run_fbverify(tiny, "eval " + quoted(valid) + " --velocity shoulder=1e300"), valid.string() + ": ",
+                   "a value is not finite here");
+  EXPECT_EQ(run_fbverify(tiny, "eval " + quoted(valid) + " --velocity shoulder=1e3").exit_code, exit_code::kSuccess);
 }
 
 // Issue 19 #8: every numeric option says what it expects, and nan or inf is no number.
