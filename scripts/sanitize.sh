@@ -7,8 +7,9 @@
 # certificate re-evaluates every box of its covers, 500 s a test under ASan.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-# -O1 -g1: what ASan's reports need (inlining kept in check, line numbers), at about half the
-# compile time of -O2 -g; the FP flags come from the project as in every build.
+# -O1 -g1: what ASan's reports need (inlining kept in check, line numbers), in about a third
+# less compile time than -O2 -g (the same quarter of the build took 4.5 min instead of 6.5); the
+# FP flags come from the project as in every build.
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="-O1 -g1" -DFBV_SANITIZE=ON \
   -DFBV_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build build-asan -j"$(nproc)" --target fbverify model_tests certify_tests cli_tests \
