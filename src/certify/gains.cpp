@@ -11,8 +11,8 @@
 #include <array>
 #include <limits>
 #include <map>
-#include <regex>
 #include <set>
+#include <string_view>
 
 #include "fbv/io/yaml_input.hpp"
 #include "fbv/linalg/symmetric_eigen_bounds.hpp"
@@ -79,12 +79,25 @@ class Context {
   void reject_duplicate_keys(const YAML::Node& map) const {
     std::set<std::string> seen;
     for (const auto& kv : map)
-      if (!seen.insert(in.text(kv.first)).second)
+      if (!seen.insert(in.key(kv.first)).second)
         throw in.error(kv.first, "`" + kv.first.Scalar() +
                                      "` appears twice in this mapping: ROS takes the last one and "
                                      "fbverify would read the first; keep one");
   }
 };
+
+// `value`, read at `node` for the gain `what`, if its magnitude is physical.
+Interval physical_gain(const Context& c, const YAML::Node& node, const Interval& value, const std::string& what) {
+  if (value.magnitude() > kMaxGainMagnitude)
+    throw c.in.error(node, fmt::format("{} = {} is beyond {:g} in magnitude, far above any physical gain, and the "
+                                       "conditions' bounds would overflow: give the gain in SI units (N m/rad, N/m)",
+                                       what, c.in.text(node), kMaxGainMagnitude));
+  return value;
+}
+
+Interval gain_number(const Context& c, const YAML::Node& node, const std::string& what) {
+  return physical_gain(c, node, c.in.number(node, what), what);
+}
 
 bool is_fbverify_file(const YAML::Node& root) {
   return std::any_of(kFbverifyKeys.begin(), kFbverifyKeys.end(),
@@ -134,7 +147,7 @@ struct Entry {
 };
 
 Entry read_entry(const Context& c, const YAML::Node& node, const std::string& what) {
-  Entry e{c.in.number(node, what), {}};
+  Entry e{gain_number(c, node, what), {}};
   const std::string text = c.in.text(node);
   if (const auto d = canonical_decimal(text)) {
     e.exact = *d;
@@ -194,12 +207,12 @@ IntervalMatrixX read_matrix(Context& c, const YAML::Node& node, const std::strin
   };
   IntervalMatrixX listed = IntervalMatrixX::Constant(n, n, Interval(0.0));  // in file order
   if (node.IsScalar()) {
-    const Interval s = c.in.number(node, name);
+    const Interval s = gain_number(c, node, name);
     for (int a = 0; a < n; ++a) listed(a, a) = s;
   } else if (node.IsSequence() && all(&YAML::Node::IsScalar)) {
     if (static_cast<int>(node.size()) != n)
       throw c.in.error(node, fmt::format("{} lists {} numbers for its diagonal{}", name, node.size(), model_size));
-    for (int a = 0; a < n; ++a) listed(a, a) = c.in.number(node[a], fmt::format("{}[{}]", name, a));
+    for (int a = 0; a < n; ++a) listed(a, a) = gain_number(c, node[a], fmt::format("{}[{}]", name, a));
   } else if (node.IsSequence() && all(&YAML::Node::IsSequence)) {
     if (static_cast<int>(node.size()) != n)
       throw c.in.error(node, fmt::format("{} has {} rows{}", name, node.size(), model_size));
@@ -238,10 +251,12 @@ Gains read_fbverify(Context& c) {
   Gains g;
   g.format = "fbverify";
   if (const YAML::Node a = root["alpha"]) {
-    g.alpha = c.in.number(a, "alpha");
-    if (!certainly_gt(*g.alpha, Interval(0.0)))
-      throw c.in.error(a, "alpha must be positive (it weighs the cross term of the Lyapunov function); "
-                          "leave it out to let fbverify search the valid range");
+    g.alpha = gain_number(c, a, "alpha");
+    if (!certainly_gt(*g.alpha, Interval(1.0 / kMaxGainMagnitude)))
+      throw c.in.error(a, fmt::format("alpha must be positive, and above {:g} (it weighs the cross term of the Lyapunov "
+                                      "function, and K_I/alpha would overflow); leave it out to let fbverify search the "
+                                      "valid range",
+                                      1.0 / kMaxGainMagnitude));
   }
   if (const YAML::Node m = root["model"]) {
     const std::filesystem::path named = c.in.relative_path(m);
@@ -342,23 +357,32 @@ RosController controller(std::string name, const YAML::Node& key, const YAML::No
 struct RosFile {
   std::vector<RosController> ros1, ros2;
   std::map<std::string, std::pair<std::string, YAML::Node>> ros2_types;  // from controller_manager
+  std::size_t mappings = 0;  // visited by collect
 };
+
+// A YAML alias is a second path to the same mapping, and collect follows every path: ten levels
+// of ten aliases each are 10^10 visits. A controller configuration has a few hundred mappings.
+constexpr std::size_t kMaxRosMappings = 100000;
 
 // The controller manager's `NAME: {type: ...}` entries.
 void collect_declared_types(const Context& c, const YAML::Node& manager, RosFile& f) {
   c.reject_duplicate_keys(manager);
   for (const auto& kv : manager)
     if (kv.second.IsMap())
-      if (const YAML::Node type = kv.second["type"]) f.ros2_types.emplace(c.in.text(kv.first), std::pair{c.in.text(type), type});
+      if (const YAML::Node type = kv.second["type"]) f.ros2_types.emplace(c.in.key(kv.first), std::pair{c.in.text(type), type});
 }
 
 // Controllers are found by structure, under any namespaces: a map with `ros__parameters:` is a
 // ROS 2 node (`controller_manager` declares the types), a map with `type:`, `joint:` or `joints:`
 // a ROS 1 controller, and a `gains:` block the ROS 2 parameters of a controller without its node.
 void collect(const Context& c, const YAML::Node& map, const std::string& prefix, RosFile& f) {
+  if (++f.mappings > kMaxRosMappings)
+    throw c.in.error(map, fmt::format("more than {} mappings to search for controllers (YAML aliases count each time "
+                                      "they are used): this is not a controller configuration",
+                                      kMaxRosMappings));
   c.reject_duplicate_keys(map);
   for (const auto& kv : map) {
-    const std::string key = c.in.text(kv.first);
+    const std::string key = c.in.key(kv.first);
     const YAML::Node& v = kv.second;
     if (key == "gains") {
       f.ros2.push_back(controller(prefix + key, kv.first, map));
@@ -418,7 +442,7 @@ void ros2_entries(const Context& c, const RosController& ctl, std::vector<JointG
   if (!gains) return;  // broadcasters, forward-command controllers: no PID
   c.in.require_map(gains, "`gains`");
   c.reject_duplicate_keys(gains);
-  for (const auto& kv : gains) out.push_back({&ctl, c.in.text(kv.first), kv.first, kv.second});
+  for (const auto& kv : gains) out.push_back({&ctl, c.in.key(kv.first), kv.first, kv.second});
 }
 
 void resolve_ros2_controller(const Context& c, const RosFile& f, RosController& ctl) {
@@ -465,11 +489,37 @@ void check_controller_type(Context& c, const Dialect& d, const RosController& ct
 
 // PyYAML (YAML 1.1), which loads ROS 1 parameters, reads "1e5", "1.0e5" and "-.5" as strings
 // (a float needs a digit before the dot, or a dot alone, and a signed exponent) and "010" as
-// octal 8: the controller would not get the number written.
-bool ros1_reads_as_written(const std::string& decimal) {
-  static const std::regex number(
-      R"([-+]?(0|[1-9][0-9]*)|[-+]?[0-9]+\.[0-9]*([eE][-+][0-9]+)?|\.[0-9]+([eE][-+][0-9]+)?)");
-  return std::regex_match(decimal, number);
+// octal 8: the controller would not get the number written. What it reads as a number is
+//   [-+]?(0|[1-9][0-9]*) | [-+]?[0-9]+\.[0-9]*([eE][-+][0-9]+)? | \.[0-9]+([eE][-+][0-9]+)?
+// matched by hand: libstdc++'s std::regex recurses once per character, and a 5 MB decimal
+// overflowed the stack.
+bool ros1_reads_as_written(std::string_view s) {
+  std::size_t i = 0;
+  const auto digits = [&] {
+    const std::size_t from = i;
+    while (i < s.size() && s[i] >= '0' && s[i] <= '9') ++i;
+    return i - from;
+  };
+  const bool sign = !s.empty() && (s[0] == '+' || s[0] == '-');
+  i = sign;
+  if (i < s.size() && s[i] == '.') {
+    ++i;
+    if (sign || digits() == 0) return false;
+  } else {
+    const std::size_t first = i, n = digits();
+    if (n == 0) return false;
+    if (i == s.size()) return n == 1 || s[first] != '0';  // an integer; a leading 0 is octal
+    if (s[i] != '.') return false;
+    ++i;
+    digits();
+  }
+  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+    ++i;
+    if (i == s.size() || (s[i] != '+' && s[i] != '-')) return false;
+    ++i;
+    if (digits() == 0) return false;
+  }
+  return i == s.size();
 }
 
 // A number as ROS reads it: a plain (unquoted) YAML decimal, or for clamps also +-.inf. Text ROS
@@ -599,7 +649,7 @@ JointPid read_pid(Context& c, const Dialect& d, const JointGains& e, const Gains
   c.in.require_map(e.pid, "the PID gains of " + e.joint);
   c.reject_duplicate_keys(e.pid);
   for (const auto& kv : e.pid) {
-    const std::string key = c.in.text(kv.first);
+    const std::string key = c.in.key(kv.first);
     const PidParameter* p = pid_parameter(d, key);
     if (!p) {
       c.add(kv.first, Severity::kWarning,
@@ -622,7 +672,7 @@ JointPid read_pid(Context& c, const Dialect& d, const JointGains& e, const Gains
     const YAML::Node v = e.pid[kPidKeys[g]];
     r.at[g] = v ? v : e.pid;
     if (v) {
-      r.gain[g] = ros_number(c, d, v, kPidKeys[g], false);
+      r.gain[g] = physical_gain(c, v, ros_number(c, d, v, kPidKeys[g], false), kPidKeys[g]);
     } else if (!d.ros2 && g == 0) {
       throw c.in.error(e.pid, "no `p:` for " + e.joint + ": control_toolbox refuses to start a PID without it");
     } else {

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <set>
+#include <stdexcept>
 
 #include "fbv/io/input_error.hpp"
 #include "fbv/model/robot_model.hpp"
@@ -26,6 +27,10 @@ Placement<Interval> joint_motion(JointType type, const Vector3<Interval>& axis, 
     m.translation = axis * q;
   return m;
 }
+
+// H and its derivatives grow as the square and the cube of the coordinates: the cap keeps every
+// command's memory and time bounded on any input (the rover has 9).
+constexpr std::size_t kMaxCoordinates = 64;
 
 JointType joint_type_of(UrdfJoint::Kind k) {
   return k == UrdfJoint::Kind::kPrismatic ? JointType::kPrismatic : JointType::kRevolute;
@@ -68,7 +73,7 @@ class Loader {
   void read_parameters(const YAML::Node& node) {
     if (!node) return;
     in_.require_map(node, "parameters");
-    for (const auto& kv : node) model_.parameters[in_.text(kv.first)] = in_.number_or_range(kv.second, "parameter");
+    for (const auto& kv : node) model_.parameters[in_.key(kv.first)] = in_.number_or_range(kv.second, "parameter");
   }
 
   void read_passive(const YAML::Node& node) {
@@ -143,7 +148,7 @@ class Loader {
     if (!node) return;
     in_.require_map(node, "locked");
     for (const auto& kv : node) {
-      const std::string name = in_.text(kv.first);
+      const std::string name = in_.key(kv.first);
       const UrdfJoint* j = urdf_.joint(name);
       if (!j) throw in_.error(kv.first, "no joint '" + name + "' in " + urdf_.file.string() + joint_list());
       if (model_.coordinate_index(name) >= 0) throw in_.error(kv.first, "joint '" + name + "' is both active and locked");
@@ -153,6 +158,10 @@ class Loader {
 
   void add_coordinate(const Coordinate& c, const YAML::Node& where) {
     if (model_.coordinate_index(c.name) >= 0) throw in_.error(where, "coordinate '" + c.name + "' is declared twice");
+    if (model_.coordinates.size() == kMaxCoordinates)
+      throw in_.error(where, "more than " + std::to_string(kMaxCoordinates) +
+                                 " coordinates: the branch and bound splits boxes of every coordinate, and far fewer "
+                                 "already take hours; lock the joints that do not matter (`locked:`)");
     model_.coordinates.push_back(c);
   }
 
@@ -187,12 +196,52 @@ class Loader {
       m.bodies.emplace_back();
     }
     const int root_body = model_.n_passive - 1;  // -1: the root link is the fixed world
-    attach_link(urdf_.root_link, root_body, Placement<Interval>{});
+    // Depth first with an explicit stack (a chain of fixed joints is as deep as the URDF has
+    // links), in the order a recursion would take: a joint's rigid-body index is given when its
+    // edge is taken, so the model (and every certificate's hash of it) does not depend on how
+    // the walk is written.
+    std::vector<Edge> pending;
+    attach_link(urdf_.root_link, root_body, Placement<Interval>{}, pending);
+    while (!pending.empty()) {
+      const Edge e = std::move(pending.back());
+      pending.pop_back();
+      const UrdfJoint* j = e.joint;
+      const Placement<Interval> joint_frame = compose(e.in_body, j->origin);
+      const int coordinate = model_.coordinate_index(j->name);
+      if (coordinate >= 0) {
+        Model::Joint mj;
+        mj.name = j->name;
+        mj.type = joint_type_of(j->kind);
+        mj.parent = e.body;
+        mj.placement = joint_frame;
+        mj.axis = j->axis;
+        mj.coordinate = coordinate;
+        model_.rigid.joints.push_back(mj);
+        model_.rigid.bodies.emplace_back();
+        attach_link(j->child, model_.rigid.nq() - 1, Placement<Interval>{}, pending);
+      } else if (const Interval* value = locked_value(j->name)) {
+        attach_link(j->child, e.body, compose(joint_frame, joint_motion(joint_type_of(j->kind), j->axis, *value)), pending);
+      } else {
+        attach_link(j->child, e.body, joint_frame, pending);  // fixed
+      }
+    }
+    // read_urdf proves the joints one tree, so every declared coordinate has its joint now; the
+    // dynamics index the coordinates by joint, and a missing one would corrupt memory.
+    if (m.nq() != model_.nq())
+      throw std::logic_error("fbverify bug: " + std::to_string(model_.nq() - m.nq()) + " coordinates were not attached");
     model_.total_mass = Interval(0.0);
     for (const auto& [name, mass] : model_.link_masses) model_.total_mass += mass;
   }
 
-  void attach_link(const std::string& link, int body, const Placement<Interval>& in_body) {
+  // A joint below a link already attached: `body` carries that link at `in_body`.
+  struct Edge {
+    const UrdfJoint* joint;
+    int body;
+    Placement<Interval> in_body;
+  };
+
+  // Adds `link`'s inertia to `body` (-1: the world) at `in_body`, and its joints to `pending`.
+  void attach_link(const std::string& link, int body, const Placement<Interval>& in_body, std::vector<Edge>& pending) {
     const UrdfLink& l = urdf_.links.at(link);
     model_.link_masses[link] = l.inertia.mass;
     if (body >= 0) model_.rigid.bodies[body] += act(in_body, l.inertia);
@@ -200,26 +249,8 @@ class Loader {
       model_.payload->body = body;
       model_.payload->in_body = in_body;
     }
-    for (const UrdfJoint* j : urdf_.children_of(link)) {
-      const Placement<Interval> joint_frame = compose(in_body, j->origin);
-      const int coordinate = model_.coordinate_index(j->name);
-      if (coordinate >= 0) {
-        Model::Joint mj;
-        mj.name = j->name;
-        mj.type = joint_type_of(j->kind);
-        mj.parent = body;
-        mj.placement = joint_frame;
-        mj.axis = j->axis;
-        mj.coordinate = coordinate;
-        model_.rigid.joints.push_back(mj);
-        model_.rigid.bodies.emplace_back();
-        attach_link(j->child, model_.rigid.nq() - 1, Placement<Interval>{});
-      } else if (const Interval* value = locked_value(j->name)) {
-        attach_link(j->child, body, compose(joint_frame, joint_motion(joint_type_of(j->kind), j->axis, *value)));
-      } else {
-        attach_link(j->child, body, joint_frame);  // fixed
-      }
-    }
+    const std::vector<const UrdfJoint*> children = urdf_.children_of(link);
+    for (auto j = children.rbegin(); j != children.rend(); ++j) pending.push_back({*j, body, in_body});  // first on top
   }
 
   // `link_override: {LINK: {mass, com, inertia}}` replaces a URDF link's inertial data (e.g. a
@@ -228,7 +259,7 @@ class Loader {
     if (!node) return;
     in_.require_map(node, "link_override");
     for (const auto& kv : node) {
-      const std::string name = in_.text(kv.first);
+      const std::string name = in_.key(kv.first);
       auto it = urdf_.links.find(name);
       if (it == urdf_.links.end()) throw in_.error(kv.first, "no link '" + name + "' in " + urdf_.file.string() + link_list());
       const YAML::Node& o = kv.second;
@@ -379,7 +410,7 @@ class Loader {
       source->require_map(matrices, "suspension file");
       if (const YAML::Node p = matrices["parameters"]) {
         source->require_map(p, "parameters");
-        for (const auto& kv : p) parameters[source->text(kv.first)] = source->number_or_range(kv.second, "parameter");
+        for (const auto& kv : p) parameters[source->key(kv.first)] = source->number_or_range(kv.second, "parameter");
       }
       const YAML::Node file_coords = source->require(matrices, "coordinates");
       source->require_sequence(file_coords, "coordinates");
@@ -389,7 +420,7 @@ class Loader {
       std::map<std::string, std::string> to_model;  // file name -> passive coordinate name
       if (const YAML::Node map = node["coordinates"]) {
         in_.require_map(map, "coordinates");
-        for (const auto& kv : map) to_model[in_.text(kv.first)] = in_.text(kv.second);
+        for (const auto& kv : map) to_model[in_.key(kv.first)] = in_.text(kv.second);
       }
       for (int f = 0; f < n; ++f) {
         const std::string file_name = source->text(file_coords[f]);

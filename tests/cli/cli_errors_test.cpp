@@ -50,6 +50,80 @@ TEST(CliErrors, UnknownSymbolInSuspensionExpression) {
   expect_cli_error("eval", false, "k*(1 + pitch^2)", "k*(1 + pich^2)", "pich", "pich");
 }
 
+// Issue 19 #1, the fuzzer's reproducer: q_A from link R to itself left R and q_A out of
+// urdfdom's tree; eval then corrupted the heap and info printed a model without them.
+TEST(CliErrors, SelfLoopJointInThePlanarUrdf) {
+  const ScratchDir dir;
+  const std::string urdf = replaced(read_all(shipped_model("planar/planar.urdf")), "<child link=\"A\"/>", "<child link=\"R\"/>");
+  dir.write("planar.urdf", urdf);
+  const auto model = dir.write("model.yaml", read_all(shipped_model("planar/model.yaml")));
+  const std::string where = (dir.path() / "planar.urdf").string() + ":" + std::to_string(line_of(urdf, "<joint name=\"q_A\"")) + ":";
+  for (const char* command : {"eval", "info", "export-mjcf"}) {
+    SCOPED_TRACE(command);
+    expect_bad_input(run_fbverify(dir, std::string(command) + " " + quoted(model) + (command == std::string("eval") ? " --state q_R=0.3" : "")),
+                     where, "the parent and the child are both link 'R'");
+  }
+  expect_bad_input(run_fbverify(dir, "--certify " + quoted(shipped_model("planar/gains-paper-tuned.yaml")) + " --model " + quoted(model) +
+                                         " --max-boxes 50 --time-limit 0"),
+                   where, "both link 'R'");
+}
+
+// Issue 19 #5: K_D 1e308 made the conditions' bounds NaN (exit 4, no file named).
+TEST(CliErrors, GainBeyondThePhysicalCap) {
+  const ScratchDir dir;
+  const std::string text = "K_P: 100\nK_I: 10\nK_D: 1e308\n";
+  const auto gains = dir.write("gains.yaml", text);
+  expect_bad_input(run_fbverify(dir, "--certify " + quoted(gains) + " --model " + quoted(shipped_model("planar/model.yaml")) +
+                                         " --max-boxes 50 --time-limit 0"),
+                   gains.string() + ":3:", "K_D = 1e308 is beyond");
+}
+
+// No inf or nan is printed as a result: masses whose sum overflows are refused where the
+// overflow shows, by eval at the state and by the constants' proven bounds.
+TEST(CliErrors, ModelWhoseNumbersOverflow) {
+  const ScratchDir dir;
+  const std::string urdf = replaced(replaced(std::string(kTinyUrdf), "<mass value=\"2.0\"/>", "<mass value=\"1.7e308\"/>"),
+                                    "<mass value=\"1.0\"/>", "<mass value=\"1.7e308\"/>");
+  const auto model = write_tiny_model(dir, kTinyModel, urdf);
+  expect_bad_input(run_fbverify(dir, "eval " + quoted(model)), model.string() + ": ", "H is not finite here");
+  expect_bad_input(run_fbverify(dir, "eval " + quoted(model) + " --box pitch=0:0.1"), model.string() + ": ", "H is not finite here");
+  expect_bad_input(run_fbverify(dir, "constants " + quoted(model) + " --max-boxes 50 --time-limit 0 --quiet"), model.string() + ": ",
+                   "the proven bound of lambda_max_H is inf");
+  const ScratchDir tiny;
+  // C(x, xd) xd of a velocity of 1e300 overflows towards -inf, which rounding upward stops at -DBL_MAX.
+  const auto valid = write_tiny_model(tiny);
+  expect_bad_input(run_fbverify(tiny, "eval " + quoted(valid) + " --velocity shoulder=1e300"), valid.string() + ": ",
+                   "a value is not finite here");
+  EXPECT_EQ(run_fbverify(tiny, "eval " + quoted(valid) + " --velocity shoulder=1e3").exit_code, exit_code::kSuccess);
+}
+
+// Issue 19 #8: every numeric option says what it expects, and nan or inf is no number.
+TEST(CliErrors, NumericOptionsSayWhatTheyExpect) {
+  const ScratchDir dir;
+  const std::string model = quoted(shipped_model("planar/model.yaml"));
+  const std::pair<std::string, std::string> cases[] = {
+      {"--max-boxes nan", "--max-boxes: expects a whole number >= 1 (boxes per constant), not 'nan'"},
+      {"--max-boxes 0", "--max-boxes: expects a whole number >= 1"},
+      {"--max-boxes 1.5", "boxes per constant"},
+      {"--threads nan", "--threads: expects a whole number >= 0 (worker threads; 0: all cores), not 'nan'"},
+      {"--threads 99999999999", "--threads: expects a whole number >= 0"},
+      {"--threads -1", "--threads: expects"},
+      {"--gap nan", "--gap: expects a number > 0 (a relative gap), not 'nan'"},
+      {"--time-limit inf", "--time-limit: expects a number >= 0"},
+      {"--time-limit -1", "--time-limit: expects a number >= 0"},
+  };
+  for (const auto& [option, says] : cases) {
+    SCOPED_TRACE(option);
+    const auto r = run_fbverify(dir, "constants " + model + " " + option);
+    EXPECT_EQ(r.exit_code, exit_code::kBadInput) << r.err;
+    EXPECT_NE(r.err.find(says), std::string::npos) << r.err;
+    EXPECT_EQ(r.out, "");
+  }
+  const auto tune = run_fbverify(dir, "tune " + model + " --alpha nan");
+  EXPECT_EQ(tune.exit_code, exit_code::kBadInput);
+  EXPECT_NE(tune.err.find("--alpha: expects a number > 0 (alpha), not 'nan'"), std::string::npos) << tune.err;
+}
+
 TEST(CliErrors, PayloadOutsideItsRange) {
   const ScratchDir dir;
   const auto model = shipped_model("rover/model-payload.yaml");

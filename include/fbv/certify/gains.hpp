@@ -15,7 +15,8 @@
 //
 // What is bad input (InputError) and what is a finding (LintFinding) is decided by one rule:
 // input the theorem cannot even be stated for is an error (wrong sizes, non-symmetric or
-// non-finite gains, an active joint without gains, two controllers for one joint, a controller
+// non-finite gains, gains or alpha beyond 1e12 in magnitude or alpha below 1e-12 (the
+// conditions' bounds would overflow), an active joint without gains, two controllers for one joint, a controller
 // that is not a joint-space position PID commanding torque on an active joint); gains the
 // theorem can be stated for but that will fail its conditions (a K_I that is only positive
 // semidefinite, K_I = 0) load, with a warning: the verdict "not certified" belongs to the
@@ -31,6 +32,12 @@
 #include "fbv/model/robot_model.hpp"
 
 namespace fbv {
+
+// Physical gains lie far below this (the rover's K_P is 85 N m/rad). Above it the conditions'
+// products (alpha^2 lambda_max(H), K_I/alpha, the Gershgorin sums of the eigenvalue bounds)
+// overflow the doubles, and such a bound decides nothing: gains files may not hold larger gains
+// or alpha, nor an alpha below its inverse.
+inline constexpr double kMaxGainMagnitude = 1e12;
 
 // Something that would make the running controller differ from the certified one, or that the
 // user should know about; never silently ignored. Listed in reports.
