@@ -13,7 +13,7 @@ cd "$(dirname "$0")/.."
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="-O1 -g1" -DFBV_SANITIZE=ON \
   -DFBV_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build build-asan -j"$(nproc)" --target fbverify model_tests certify_tests cli_tests \
-  fuzz_model_replay fuzz_urdf_replay fuzz_gains_replay
+  fuzz_model_replay fuzz_urdf_replay fuzz_gains_replay fuzz_certificate_replay
 tests=(
   'Expression|ModelErrors|PayloadErrors|PayloadModel|PayloadRover|LinkOverride|RoverModel|PlanarClosedForm|MujocoOracle'  # tests/model
   'FbverifyGains|Ros1Gains|Ros2Gains|RosGains'                                           # tests/certify/gains_test

@@ -747,6 +747,7 @@ Gains read_ros(Context& c, const GainsOptions& o) {
     for (std::size_t m = 0; m < matrices.size(); ++m) (*matrices[m])(k, k) = pids[k].gain[m];
   }
   for (std::size_t m = 0; m < matrices.size(); ++m) {
+    if (m == 1 && !g.integral_off.empty()) continue;  // the clamp's finding says why K_I is 0
     int weakest = 0;  // the diagonal entry to blame if the matrix is not positive definite
     for (int k = 1; k < c.n(); ++k)
       if (pids[k].gain[m].lower() < pids[weakest].gain[m].lower()) weakest = k;

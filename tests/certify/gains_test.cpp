@@ -275,7 +275,7 @@ TEST(Ros1Gains, IntegralClampedToZeroIsThePdThatRuns) {
   EXPECT_TRUE(pid.integral_off.empty());
   EXPECT_TRUE(pid.assume_integral);
   EXPECT_TRUE(diagonal(pid.K_I, "25"));
-  expect_finding(pid, Severity::kWarning, "--assume-integral: the verdict is on the PID of `i:`", 74);
+  EXPECT_EQ(count(pid, Severity::kWarning, "--assume-integral: the verdict is on the PID of `i:`"), 3) << all_lint(pid);
 }
 
 TEST(Ros1Gains, AuthorsFileRefusedWhenTheWristIsActive) {

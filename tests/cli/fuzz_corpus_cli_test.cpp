@@ -1,6 +1,7 @@
 // Every input of the fuzz corpora (the seeds copied from models/, tests/fuzz/seeds/ with the
 // fuzzer's findings kept there) through the binary: `info`, `eval` and `--certify` end in an
-// answer (0, 1, 2) or in bad input (3), never in an internal error (4) or a signal.
+// answer (0, 1, 2) or in bad input (3), `check` also in a rejected certificate (5), never in an
+// internal error (4) or a signal.
 #include <algorithm>
 
 #include "cli/run_fbverify.hpp"
@@ -23,7 +24,8 @@ constexpr const char* kBudget = " --max-boxes 50 --time-limit 0 --threads 1 --qu
 
 void expect_answer(const ScratchDir& dir, const std::string& arguments) {
   const Run r = run_fbverify(dir, arguments);
-  EXPECT_TRUE(r.exit_code >= exit_code::kSuccess && r.exit_code <= exit_code::kBadInput)
+  EXPECT_TRUE((r.exit_code >= exit_code::kSuccess && r.exit_code <= exit_code::kBadInput) ||
+              r.exit_code == exit_code::kCertificateRejected)
       << "fbverify " << arguments << ": exit " << r.exit_code << ": " << r.err;
 }
 
@@ -73,6 +75,24 @@ TEST(FuzzCorpusCli, GainsFiles) {
     const auto gains = dir.write("gains.yaml", read_all(input));
     for (const char* model : {"planar/model.yaml", "rover/model-small-passive.yaml"})
       expect_answer(dir, "--certify " + quoted(gains) + " --model " + quoted(shipped_model(model)) + kBudget);
+  }
+}
+
+// Alone, and in a copy of the tree the shipped certificates name their inputs in (proofs/ beside
+// models/), where a shipped one replays.
+TEST(FuzzCorpusCli, CertificateFiles) {
+  const auto inputs = corpus("certificate");
+  ASSERT_GE(inputs.size(), 3u);
+  const ScratchDir tree;
+  std::filesystem::copy(source_dir() / "models", tree.path() / "models", std::filesystem::copy_options::recursive);
+  std::filesystem::create_directory(tree.path() / "proofs");
+  for (const auto& input : inputs) {
+    SCOPED_TRACE(input.string());
+    const ScratchDir dir;
+    expect_answer(dir, "check " + quoted(dir.write("c.json", read_all(input))));
+    const auto beside = tree.path() / "proofs" / "c.json";
+    std::filesystem::copy_file(input, beside, std::filesystem::copy_options::overwrite_existing);
+    expect_answer(tree, "check " + quoted(beside));
   }
 }
 

@@ -38,5 +38,4 @@ endfunction()
 fbv_fuzz_harness(model models/*/model*.yaml)
 fbv_fuzz_harness(urdf models/*/*.urdf)
 fbv_fuzz_harness(gains models/*/gains*.yaml tests/certify/data/*.yaml)
-# A certificate-reader harness (certificate_fuzz.cpp) is one more line:
-#   fbv_fuzz_harness(certificate proofs/*.cert.json)
+fbv_fuzz_harness(certificate proofs/*.cert.json)

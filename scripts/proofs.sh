@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Regenerates the shipped tuned gains files and every certificate in proofs/ (proofs/README.md):
+# box budgets (--time-limit 0 --max-boxes N), so the same inputs give the same files on any
+# machine and under any load. Fails if a certificate's verdict is not "certified".
+# Environment: BUILD_DIR [build].
+set -euo pipefail
+cd "$(dirname "$0")/.."
+fbv="${BUILD_DIR:-build}/fbverify"
+
+# tuned MODEL ALPHA KI BOXES OUT LINE...: `fbverify tune` writes OUT; the LINEs (where the file
+# comes from) go above tune's own header.
+tuned() {
+  local model=$1 alpha=$2 ki=$3 boxes=$4 out=$5
+  shift 5
+  "$fbv" tune "$model" --alpha "$alpha" --ki "$ki" --time-limit 0 --max-boxes "$boxes" --out "$out" --quiet >/dev/null
+  local body
+  body=$(cat "$out")
+  { printf '%s\n' "$@" \
+      "#   fbverify tune $model --alpha $alpha --ki $ki --time-limit 0 --max-boxes $boxes --out ... (scripts/proofs.sh)"
+    printf '%s\n' "$body"; } >"$out"
+}
+
+certify() {  # GAINS BOXES CERT
+  local status=0
+  "$fbv" --certify "$1" --time-limit 0 --max-boxes "$2" --quiet --cert "$3" >/dev/null || status=$?
+  if [ "$status" -ne 0 ]; then
+    echo "proofs.sh: $1 is not certified with $2 boxes (exit $status)" >&2
+    exit 1
+  fi
+  echo "proofs.sh: $3 (certified, $2 boxes per constant)"
+}
+
+tuned models/rover/model-small-passive.yaml 0.5 25 2000 models/rover/gains-paper-tuned.yaml \
+  "# The certified gains nearest to the paper's eq. (62) on model-small-passive.yaml: the same alpha" \
+  "# (0.5) and K_I (25 I); K_P and K_D 10% above the proven bounds of (46), (47). Made by"
+tuned models/planar/model-pitch-1.4.yaml 0.8 45 5000 models/planar/gains-paper-tuned.yaml \
+  "# The certified gains nearest to the paper's Table I on model-pitch-1.4.yaml: the same alpha (0.8)" \
+  "# and K_I (45 I); K_P and K_D 10% above the proven bounds of (46), (47). Made by"
+
+certify models/rover/gains-certified.yaml 2000 proofs/rover-gains-certified.cert.json
+certify models/rover/gains-paper-tuned.yaml 2000 proofs/rover-gains-paper-tuned.cert.json
+certify models/planar/gains-paper-tuned.yaml 5000 proofs/planar-gains-paper-tuned.cert.json
