@@ -175,17 +175,27 @@ Placement<Interval> origin_of(const XmlContext& ctx, const TiXmlElement* parent)
   return p;
 }
 
-bool is_xacro(const TiXmlElement* root) {
-  for (const TiXmlAttribute* a = root->FirstAttribute(); a; a = a->Next())
-    if (std::string(a->Name()).rfind("xmlns:xacro", 0) == 0) return true;
+// The first element that only xacro gives a meaning to: a `xacro:` element, or a `${...}`
+// expression or `$(...)` substitution in an attribute or a text. Namespace declarations such as
+// `xmlns:xacro` are not xacro content: expanded URDFs keep them (the Jaco 2 file does).
+const TiXmlElement* xacro_content(const TiXmlElement* root) {
+  const auto has_xacro_syntax = [](const char* text) {
+    const std::string_view t = text ? text : "";
+    return t.find("${") != std::string_view::npos || t.find("$(") != std::string_view::npos;
+  };
   std::vector<const TiXmlElement*> stack{root};
   while (!stack.empty()) {
     const TiXmlElement* e = stack.back();
     stack.pop_back();
-    if (std::string(e->Value()).rfind("xacro:", 0) == 0) return true;
-    for (const TiXmlElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) stack.push_back(c);
+    if (std::string_view(e->Value()).starts_with("xacro:") || has_xacro_syntax(e->GetText())) return e;
+    for (const TiXmlAttribute* a = e->FirstAttribute(); a; a = a->Next())
+      if (has_xacro_syntax(a->Value())) return e;
+    // Reversed so that the walk meets the elements in document order (the error names the first).
+    std::vector<const TiXmlElement*> children;
+    for (const TiXmlElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) children.push_back(c);
+    stack.insert(stack.end(), children.rbegin(), children.rend());
   }
-  return false;
+  return nullptr;
 }
 
 // Where the xacro expansion of `file` should go: robot.urdf.xacro -> robot.urdf, but never the
@@ -356,9 +366,9 @@ UrdfRobot read_urdf(const std::filesystem::path& file) {
                      std::string("malformed XML: ") + doc.ErrorDesc());
   const TiXmlElement* root = doc.RootElement();
   if (!root) throw InputError({file.string()}, "empty XML document: expected <robot>");
-  if (is_xacro(root)) {
+  if (const TiXmlElement* xacro = xacro_content(root)) {
     const std::string name = file.filename().string(), expanded = expanded_urdf_name(file);
-    throw InputError(ctx.at(root), "this is a xacro file, not a URDF: expand it first with `xacro " + name + " > " +
+    throw InputError(ctx.at(xacro), "this is a xacro file, not a URDF: expand it first with `xacro " + name + " > " +
                                        expanded + "` (ROS: `ros2 run xacro xacro " + name + " -o " + expanded +
                                        "`) and point the model file at the result");
   }

@@ -32,8 +32,7 @@ TEST(CliErrors, MalformedYaml) {
 }
 
 TEST(CliErrors, XacroFile) {
-  expect_cli_error("eval", true, "<robot name=\"tiny\">",
-                   "<robot name=\"tiny\" xmlns:xacro=\"http://www.ros.org/wiki/xacro\">", "<robot",
+  expect_cli_error("eval", true, "<mass value=\"1.0\"/>", "<mass value=\"${arm_mass}\"/>", "${arm_mass}",
                    "`xacro robot.urdf > robot.expanded.urdf`");
 }
 

@@ -82,15 +82,28 @@ TEST(ModelErrors, MalformedUrdfXml) {
 }
 
 // The suggested command must not write over its own input.
+// xacro is recognised by what only xacro reads (a `xacro:` element, `${...}`, `$(...)`), and
+// the error is at the first of them with the command that expands the file.
 TEST(ModelErrors, XacroFileNamesTheXacroCommand) {
-  const std::string xacro = "<robot name=\"tiny\" xmlns:xacro=\"http://www.ros.org/wiki/xacro\">";
-  expect_urdf_error("<robot name=\"tiny\">", xacro, "<robot", "`xacro robot.urdf > robot.expanded.urdf`");
+  const std::string property = "<xacro:property name=\"l\" value=\"0.4\"/>\n  <link name=\"base\">";
+  expect_urdf_error("<link name=\"base\">", property, "<xacro:property", "`xacro robot.urdf > robot.expanded.urdf`");
+  expect_urdf_error("<origin xyz=\"0.4 0 0\" rpy=\"0 0 0\"/>", "<origin xyz=\"${l} 0 0\" rpy=\"0 0 0\"/>",
+                    "${l}", "this is a xacro file");
+  expect_urdf_error("<mass value=\"0.5\"/>", "<mass value=\"$(arg hand_mass)\"/>", "$(arg", "this is a xacro file");
   const ScratchDir dir;
-  const std::string text = replaced(std::string(kTinyUrdf), "<robot name=\"tiny\">", xacro);
+  const std::string text = replaced(std::string(kTinyUrdf), "<link name=\"base\">", property);
   dir.write("robot.urdf.xacro", text);
   const auto model = dir.write("model.yaml", replaced(std::string(kTinyModel), "urdf: robot.urdf", "urdf: robot.urdf.xacro"));
-  expect_error_at(load_error(model), dir.path() / "robot.urdf.xacro", line_of(text, "<robot"),
+  expect_error_at(load_error(model), dir.path() / "robot.urdf.xacro", line_of(text, "<xacro:property"),
                   "`xacro robot.urdf.xacro > robot.urdf`");
+}
+
+// Expanded URDFs keep the namespace declaration (the Jaco 2 file does): it is no reason to refuse them.
+TEST(ModelErrors, XacroNamespaceAloneIsAPlainUrdf) {
+  const ScratchDir dir;
+  const std::string urdf = replaced(std::string(kTinyUrdf), "<robot name=\"tiny\">",
+                                    "<robot name=\"tiny\" xmlns:xacro=\"http://www.ros.org/wiki/xacro\">");
+  EXPECT_EQ(load_robot_model(write_tiny_model(dir, kTinyModel, urdf)).n_active, 1);
 }
 
 TEST(ModelErrors, UnknownActiveJoint) {

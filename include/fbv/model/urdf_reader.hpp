@@ -46,7 +46,8 @@ struct UrdfRobot {
 
 // The result is one tree: every link but the root is the child of exactly one joint and is
 // reached from the root. Throws InputError naming the file and line: unreadable file, malformed
-// XML, XML nested or sized far beyond a URDF, xacro input (with the command that expands it),
+// XML, XML nested or sized far beyond a URDF, xacro content (`xacro:` elements, `${...}`,
+// `$(...)`; at its line, with the command that expands it; an `xmlns:xacro` alone is fine),
 // joints naming links that are not declared, a joint from a link to itself, a link with two
 // parents, cycles, more than one root, floating/planar/mimic joints, negative mass,
 // non-positive-definite inertia, numbers that are not finite decimals.
