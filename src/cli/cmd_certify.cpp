@@ -163,7 +163,7 @@ int sweep(const RobotModel& robot, const Gains& gains, const CertifyArgs& a) {
 int certify(const CertifyArgs& a) {
   check_report_names(a);
   const std::filesystem::path model_path = model_of_gains(a.gains, a.model);
-  const RobotModel robot = load_robot_model(model_path);
+  const RobotModel robot = load_model(model_path);
   const Gains gains = load_gains(a.gains, robot, {.assume_integral = a.assume_integral});
   if (robot.n_passive == 0)
     throw InputError({model_path.string()}, "the model has no passive coordinates: conditions (48)-(50) need a suspension");

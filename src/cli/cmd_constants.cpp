@@ -25,7 +25,7 @@ std::string witness_text(const CertifiedConstant& c) {
 }
 
 int constants(const ConstantsArgs& a) {
-  const RobotModel robot = load_robot_model(a.model);
+  const RobotModel robot = load_model(a.model);
   const ConstantsReport report =
       compute_constants(robot, constants_options(a.search, a.json), a.only);
   if (a.json) {

@@ -181,7 +181,7 @@ PayloadPoint payload_point(const RobotModel& robot, const std::string& text) {
 }
 
 int eval(const EvalArgs& a) {
-  const RobotModel loaded = load_robot_model(a.model);
+  const RobotModel loaded = load_model(a.model);
   const RobotModel robot = a.payload.empty() ? loaded : at_payload(loaded, payload_point(loaded, a.payload));
   const int n = robot.nq();
   RoundingScope rounding;

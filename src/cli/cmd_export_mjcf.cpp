@@ -16,7 +16,7 @@ struct ExportArgs {
 };
 
 int export_mjcf_command(const ExportArgs& a) {
-  const std::string xml = export_mjcf(load_robot_model(a.model));
+  const std::string xml = export_mjcf(load_model(a.model));
   if (a.out.empty()) {
     std::cout << xml;
     return exit_code::kSuccess;

@@ -13,7 +13,7 @@ namespace {
 std::string type_name(JointType t) { return t == JointType::kPrismatic ? "prismatic" : "revolute"; }
 
 int info(const std::string& path) {
-  const RobotModel m = load_robot_model(path);
+  const RobotModel m = load_model(path);
   std::cout << fmt::format("model {}  ({}; URDF {})\n", m.name, m.model_file.string(), m.urdf_file.string());
   std::cout << fmt::format("\n{:<12} {:<8} {:<10} {:<22} {:<26} {}\n", "coordinate", "role", "type", "axis",
                            "domain", "from");

@@ -231,7 +231,7 @@ bool print_step_check(const RobotModel& robot, const SimulateArgs& a, const Run&
 }
 
 int simulate_command(const SimulateArgs& a) {
-  const RobotModel robot = load_robot_model(model_of_gains(a.gains, a.model));
+  const RobotModel robot = load_model(model_of_gains(a.gains, a.model));
   if (robot.n_active == 0) throw InputError({robot.model_file.string()}, "the model has no active joints to move");
   const Gains gains = load_gains(a.gains, robot);
   const PidController controller = pid_controller(gains, Eigen::VectorXd::Zero(robot.n_active), a.detune);
@@ -358,7 +358,7 @@ void print_region_header(const RegionResult& r, const SamplingRegion& s) {
 }
 
 int from_region_command(const SimulateArgs& a) {
-  const RobotModel robot = load_robot_model(model_of_gains(a.gains, a.model));
+  const RobotModel robot = load_model(model_of_gains(a.gains, a.model));
   if (robot.n_active == 0) throw InputError({robot.model_file.string()}, "the model has no active joints to move");
   const PidController controller = pid_controller(load_gains(a.gains, robot), arm_start(robot));
   const RegionResult region = region_of(a);

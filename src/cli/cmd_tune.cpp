@@ -98,7 +98,7 @@ void write_gains(const std::filesystem::path& out, const std::filesystem::path& 
 }
 
 int tune_command(const TuneArgs& a) {
-  const RobotModel robot = load_robot_model(a.model);
+  const RobotModel robot = load_model(a.model);
   if (robot.n_passive == 0)
     throw InputError({a.model}, "the model has no passive coordinates: conditions (48)-(50) need a suspension");
   // Only what (45)-(50) read, as --certify: tuning never needs k_C, lambda_min_H, max_norm_g or k_B.

@@ -16,9 +16,15 @@
 namespace fbv::cli {
 namespace {
 CommandRunner g_runner;
-}
+bool g_strict = false;
+}  // namespace
 
 void register_commands(CLI::App& app) {
+  // Given anywhere on the line (`fbverify info --strict m.yaml`): the subcommands pass the options
+  // they do not know to the app.
+  app.add_flag("--strict", g_strict, "model warnings (moving links without <inertial>, K_s or B_s not positive "
+                                     "definite at rest) are errors (exit 3)");
+  app.fallthrough();
   register_selftest(app, g_runner);
   register_info(app, g_runner);
   register_eval(app, g_runner);
@@ -107,6 +113,12 @@ std::filesystem::path model_of_gains(const std::string& gains_file, const std::s
   return *from_gains;
 }
 
+RobotModel load_model(const std::filesystem::path& model_file) {
+  RobotModel robot = load_robot_model(model_file, {.strict = g_strict});
+  for (const auto& w : robot.warnings) std::cerr << "fbverify: warning: " << w.text() << "\n";
+  return robot;
+}
+
 ConstantsOptions constants_options(const SearchArgs& a, bool json) {
   ConstantsOptions o;
   o.relative_gap = a.gap;
@@ -130,7 +142,7 @@ nlohmann::json alpha_range_json(const AlphaRange& range) {
 GainsOnModel load_gains_on_model(const std::string& gains_file, const std::string& model_file,
                                  const ConstantsOptions& options) {
   const std::filesystem::path model_path = model_of_gains(gains_file, model_file);
-  GainsOnModel g{load_robot_model(model_path), {}, {}, 1.0, Interval(1.0), false};
+  GainsOnModel g{load_model(model_path), {}, {}, 1.0, Interval(1.0), false};
   g.gains = load_gains(gains_file, g.robot);
   if (g.robot.n_passive == 0)
     throw InputError({model_path.string()}, "the model has no passive coordinates: conditions (48)-(50) need a suspension");

@@ -15,6 +15,7 @@ namespace fbv::cli {
 
 using CommandRunner = std::function<int()>;
 
+// Registers every command and the options common to all (`--strict`).
 void register_commands(CLI::App& app);
 // Runs the command the user selected; returns the process exit code.
 int run_selected(CLI::App& app);
@@ -63,6 +64,10 @@ nlohmann::json interval_json(const Interval& x);
 // (`lower`, `upper`), of K - k and c^2 - 4b, and the open interval proven to lie inside it
 // (`proven`, null when the range is not certainly non-empty).
 nlohmann::json alpha_range_json(const AlphaRange& range);
+
+// The model file loaded as every command loads it: its warnings on stderr (one line each, file
+// and line first), or, with `--strict`, the first warning an InputError (exit 3).
+RobotModel load_model(const std::filesystem::path& model_file);
 
 // The model a gains file is for: `model_option` (--model) if given, else the file's `model:`.
 std::filesystem::path model_of_gains(const std::string& gains_file, const std::string& model_option);

@@ -1,13 +1,16 @@
 // Model file (YAML, docs/model-format.md) → RobotModel: passive virtual joints above the URDF
 // root, the active arm, locked and fixed joints merged into rigid bodies, gravity, preload,
 // suspension matrices and the domain.
+#include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <optional>
 #include <set>
 #include <stdexcept>
 
 #include "fbv/io/input_error.hpp"
+#include "fbv/linalg/symmetric_eigen_bounds.hpp"
 #include "fbv/model/robot_model.hpp"
 #include "fbv/model/urdf_reader.hpp"
 #include "fbv/io/yaml_input.hpp"
@@ -36,9 +39,38 @@ JointType joint_type_of(UrdfJoint::Kind k) {
   return k == UrdfJoint::Kind::kPrismatic ? JointType::kPrismatic : JointType::kRevolute;
 }
 
+// Levenshtein distance, for "did you mean": joint names are short, so the quadratic table is cheap.
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+// The candidate a mistyped `name` most likely meant: a few edits away, or the full name of which
+// `name` is the tail (`joint_1` for `j2n6s300_joint_1`, as vendors prefix their joints).
+std::optional<std::string> closest_name(const std::string& name, const std::vector<std::string>& candidates) {
+  std::optional<std::string> best;
+  std::size_t best_distance = std::max<std::size_t>(2, name.size() / 4) + 1;
+  for (const auto& c : candidates) {
+    const bool tail = c.size() > name.size() && c.ends_with(name) && !name.empty();
+    const std::size_t d = tail ? 1 : edit_distance(name, c);
+    if (d < best_distance) best_distance = d, best = c;
+  }
+  return best;
+}
+
 class Loader {
  public:
-  explicit Loader(const std::filesystem::path& file) : in_(file) {}
+  Loader(const std::filesystem::path& file, const ModelLoadOptions& options) : in_(file), options_(options) {}
 
   RobotModel load() {
     RoundingScope rounding;
@@ -63,9 +95,11 @@ class Loader {
     read_link_overrides(root["link_override"]);
     read_payload(root["payload"]);
     build_tree();
+    warn_of_massless_moving_links();
     place_payload(root["payload"]);
     read_preload(root["preload"]);
     read_suspension(root["suspension"]);
+    warn_of_suspension_at_rest();
     return std::move(model_);
   }
 
@@ -119,7 +153,10 @@ class Loader {
         if (a["range"]) range = in_.range(a["range"], "range");
       }
       const UrdfJoint* j = urdf_.joint(name);
-      if (!j) throw in_.error(a, "no joint '" + name + "' in " + urdf_.file.string() + joint_list());
+      if (!j) {
+        unknown_joints_.push_back({name, a});
+        continue;
+      }
       if (j->kind == UrdfJoint::Kind::kFixed)
         throw in_.error(a, "joint '" + name + "' is fixed in the URDF and cannot be active");
       Coordinate c;
@@ -150,9 +187,20 @@ class Loader {
     for (const auto& kv : node) {
       const std::string name = in_.key(kv.first);
       const UrdfJoint* j = urdf_.joint(name);
-      if (!j) throw in_.error(kv.first, "no joint '" + name + "' in " + urdf_.file.string() + joint_list());
+      if (!j) {
+        unknown_joints_.push_back({name, kv.first});
+        continue;
+      }
       if (model_.coordinate_index(name) >= 0) throw in_.error(kv.first, "joint '" + name + "' is both active and locked");
-      model_.locked.push_back({name, in_.number(kv.second, "locked value")});
+      const Interval value = in_.number(kv.second, "locked value");
+      // The rigid body of a locked joint is built at its value: outside the limits the arm is in a
+      // pose it cannot take, so no bound on it is about the real arm.
+      if (j->lower && j->upper && (value.upper() < j->lower->lower() || value.lower() > j->upper->upper()))
+        throw in_.error(kv.second, "locked value " + in_.text(kv.second) + " of joint '" + name + "' is outside its <limit> [" +
+                                       fmt::format("{:.10g}", j->lower->midpoint()) + ", " + fmt::format("{:.10g}", j->upper->midpoint()) + "] (" +
+                                       urdf_.file.filename().string() + " line " + std::to_string(j->line) +
+                                       "): lock it at a value inside the limits");
+      model_.locked.push_back({name, value});
     }
   }
 
@@ -165,14 +213,74 @@ class Loader {
     model_.coordinates.push_back(c);
   }
 
-  // Reported at `active:`, the list the joint is missing from (or `locked:` is to be added next to).
+  // One error for every name in `active:`/`locked:` that is no URDF joint and every moving URDF
+  // joint that is neither (a user fixing them one run at a time would need as many runs), at the
+  // first unknown name, else at `active:`, the list the joints are missing from. An unknown name
+  // close to a joint is most likely that joint mistyped: "did you mean" names it.
   void check_every_moving_joint_is_declared(const YAML::Node& active) const {
+    std::vector<std::string> undeclared, joint_names;
     for (const auto& j : urdf_.joints) {
+      joint_names.push_back(j.name);
       if (j.kind == UrdfJoint::Kind::kFixed || model_.coordinate_index(j.name) >= 0 || locked_value(j.name)) continue;
-      throw in_.error(active, "URDF joint '" + j.name + "' (" + urdf_.file.filename().string() + " line " +
-                                  std::to_string(j.line) + ") is neither active nor locked: add it to `active:` or to `locked: {" +
-                                  j.name + ": 0}`");
+      undeclared.push_back("'" + j.name + "' (line " + std::to_string(j.line) + ")");
     }
+    if (unknown_joints_.empty() && undeclared.empty()) return;
+    std::string message;
+    for (const auto& u : unknown_joints_) {
+      message += (message.empty() ? "" : "; ") + std::string("no joint '") + u.name + "' in " + urdf_.file.filename().string();
+      if (const auto close = closest_name(u.name, joint_names)) message += " (did you mean '" + *close + "'?)";
+    }
+    if (!undeclared.empty()) {
+      std::string list;
+      for (const auto& u : undeclared) list += (list.empty() ? "" : ", ") + u;
+      message += (message.empty() ? "" : "; ") + std::string("URDF joints neither active nor locked: ") + list +
+                 " in " + urdf_.file.filename().string() + ": add each to `active:` or to `locked: {name: value}`";
+    }
+    if (!unknown_joints_.empty()) message += joint_list();
+    throw in_.error(unknown_joints_.empty() ? active : unknown_joints_.front().where, message);
+  }
+
+  // A link that moves but has no <inertial> gets no mass: right for a frame-only link (an end
+  // effector frame), wrong for a link whose inertial data was forgotten. All in one warning, at
+  // the first of them in the URDF.
+  void warn_of_massless_moving_links() {
+    if (massless_moving_links_.empty()) return;
+    std::sort(massless_moving_links_.begin(), massless_moving_links_.end(),
+              [](const UrdfLink* a, const UrdfLink* b) { return a->line < b->line; });
+    std::string list;
+    for (const UrdfLink* l : massless_moving_links_)
+      list += (list.empty() ? "" : ", ") + ("'" + l->name + "' (line " + std::to_string(l->line) + ")");
+    warn({urdf_.file.string(), massless_moving_links_.front()->line},
+         "moving links without <inertial>: " + list +
+             ": fbverify gives them no mass; add <inertial> to any that has one (frame-only links need none)");
+  }
+
+  // A K_s that is not positive definite at rest makes the rest point no stable equilibrium of the
+  // springs, and a B_s that is not damps some passive motion not at all: both are more often a sign
+  // or unit mistake than a real suspension, yet the theorem can still be stated for them.
+  void warn_of_suspension_at_rest() {
+    const Suspension& s = model_.suspension;
+    if (s.n == 0) return;
+    const std::vector<Interval> rest(s.n, Interval(0.0));
+    for (int i = 0; i < s.n; ++i)
+      if (!model_.coordinates[i].range.contains(0.0)) return;  // no rest point in the domain to look at
+    for (const bool stiffness : {true, false}) {
+      const IntervalMatrixX m = symmetric_part(stiffness ? s.stiffness_at<Interval>(rest) : s.damping_at<Interval>(rest));
+      if (certainly_positive_definite(m)) continue;
+      SourceLocation at = (stiffness ? s.stiffness_at_source : s.damping_at_source).front();
+      at.column = 0;
+      at.context = stiffness ? "suspension stiffness" : "suspension damping";
+      const double smallest = symmetric_eigenvalue_bounds(m).min_upper;
+      warn(at, std::string(stiffness ? "K_s" : "B_s") + " is not positive definite at the rest point x_p = 0 (its symmetric " +
+                   "part has an eigenvalue <= " + std::to_string(smallest) + "): " +
+                   (stiffness ? "the springs do not hold the base at rest" : "some passive motion is not damped") +
+                   "; check the signs and units of the entries");
+    }
+  }
+
+  void warn(const SourceLocation& where, const std::string& message) {
+    if (options_.strict) throw InputError(where, message + " (an error with --strict)");
+    model_.warnings.push_back({where, message});
   }
 
   const Interval* locked_value(const std::string& name) const {
@@ -244,6 +352,7 @@ class Loader {
   void attach_link(const std::string& link, int body, const Placement<Interval>& in_body, std::vector<Edge>& pending) {
     const UrdfLink& l = urdf_.links.at(link);
     model_.link_masses[link] = l.inertia.mass;
+    if (body >= 0 && !l.has_inertial) massless_moving_links_.push_back(&l);
     if (body >= 0) model_.rigid.bodies[body] += act(in_body, l.inertia);
     if (model_.payload && model_.payload->link == link) {
       model_.payload->body = body;
@@ -273,6 +382,7 @@ class Loader {
       in_.allow_keys(inertia, {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"});
       RoundingScope rounding;
       it->second.inertia = inertia_from_com(mass, com, read_tensor(inertia));
+      it->second.has_inertial = true;
     }
   }
 
@@ -482,10 +592,18 @@ class Loader {
     return s + ")";
   }
 
+  struct UnknownJoint {
+    std::string name;
+    YAML::Node where;
+  };
+
   YamlInput in_;
+  ModelLoadOptions options_;
   UrdfRobot urdf_;
   RobotModel model_;
   std::vector<Vector3<Interval>> passive_axes_;
+  std::vector<UnknownJoint> unknown_joints_;           // in `active:` or `locked:`, reported together
+  std::vector<const UrdfLink*> massless_moving_links_;
 };
 
 }  // namespace
@@ -502,7 +620,9 @@ int RobotModel::coordinate_index(const std::string& n) const {
   return -1;
 }
 
-RobotModel load_robot_model(const std::filesystem::path& model_file) { return Loader(model_file).load(); }
+RobotModel load_robot_model(const std::filesystem::path& model_file, const ModelLoadOptions& options) {
+  return Loader(model_file, options).load();
+}
 
 RobotModel with_passive_domain_scaled(const RobotModel& robot, double s) {
   RobotModel r = robot;

@@ -392,6 +392,7 @@ UrdfRobot read_urdf(const std::filesystem::path& file) {
     if (link.name.empty()) throw InputError(ctx.at(e), "a <link> without a name: give it name=\"...\"");
     count_check(e, robot.links.size() + 1, "links");
     link.inertia = inertia_of(ctx, e, link.name);
+    link.has_inertial = e->FirstChildElement("inertial") != nullptr;
     const auto [it, first] = robot.links.emplace(link.name, link);
     if (!first)
       throw InputError(ctx.at(e, "link " + link.name),

@@ -115,7 +115,88 @@ TEST(ModelErrors, UnknownLockedJoint) {
 }
 
 TEST(ModelErrors, MovingJointNeitherActiveNorLocked) {
-  expect_model_error("locked: {wrist: 0}\n", "", "active:", "'wrist'");
+  expect_model_error("locked: {wrist: 0}\n", "", "active:", "'wrist' (line " + std::to_string(line_of(kTinyUrdf, "<joint name=\"wrist\"")) + ")");
+}
+
+// Every undeclared joint and every unknown name in one message, with the joint a typo was meant for.
+TEST(ModelErrors, AllUndeclaredAndUnknownJointsInOneError) {
+  const ScratchDir dir;
+  const std::string text = replaced(replaced(std::string(kTinyModel), "locked: {wrist: 0}\n", "locked: {wirst: 0}\n"),
+                                    "active: [shoulder]", "active: [sholder]");
+  const auto model = write_tiny_model(dir, text);
+  const InputError e = load_error(model);
+  expect_error_at(e, model, line_of(text, "active:"), "no joint 'sholder' in robot.urdf (did you mean 'shoulder'?)");
+  const std::string what = e.what();
+  EXPECT_NE(what.find("no joint 'wirst' in robot.urdf (did you mean 'wrist'?)"), std::string::npos) << what;
+  EXPECT_NE(what.find("'shoulder' (line " + std::to_string(line_of(kTinyUrdf, "<joint name=\"shoulder\"")) + "), 'wrist' (line"),
+            std::string::npos) << what;
+}
+
+// A vendor prefixes its joint names: the unprefixed name points at the real one; a name like
+// no joint gets no suggestion.
+TEST(ModelErrors, DidYouMeanFindsPrefixedNamesOnly) {
+  const ScratchDir dir;
+  const std::string urdf = replaced(std::string(kTinyUrdf), "<joint name=\"shoulder\"", "<joint name=\"acme_arm_shoulder\"");
+  const auto model = write_tiny_model(dir, kTinyModel, urdf);
+  expect_error_at(load_error(model), model, line_of(kTinyModel, "active:"), "no joint 'shoulder' in robot.urdf (did you mean 'acme_arm_shoulder'?)");
+  const std::string unrelated = replaced(std::string(kTinyModel), "active: [shoulder]", "active: [elbow_lift]");
+  const InputError e = load_error(write_tiny_model(dir, unrelated));
+  EXPECT_NE(std::string(e.what()).find("no joint 'elbow_lift' in robot.urdf;"), std::string::npos) << e.what();
+  EXPECT_EQ(std::string(e.what()).find("did you mean"), std::string::npos) << e.what();
+  EXPECT_NE(std::string(e.what()).find("(its joints: shoulder wrist)"), std::string::npos) << e.what();
+}
+
+// A locked joint's body is built at its value: outside the URDF limits it is a pose the arm cannot take.
+TEST(ModelErrors, LockedValueOutsideTheJointLimits) {
+  const std::string swapped = "active: [wrist]\nlocked: {shoulder: 1.6}";
+  const std::string base = replaced(replaced(std::string(kTinyModel), "active: [shoulder]\n", ""), "locked: {wrist: 0}", swapped);
+  const ScratchDir dir;
+  const auto model = write_tiny_model(dir, base);
+  expect_error_at(load_error(model), model, line_of(base, "locked:"), "locked value 1.6 of joint 'shoulder' is outside its <limit> [-1.5, 1.5]");
+  EXPECT_NO_THROW(load_robot_model(write_tiny_model(dir, replaced(base, "shoulder: 1.6", "shoulder: 1.5"))));
+}
+
+// A warning: loaded with the warning at `file:line`, refused with the same message under strict.
+void expect_warning(std::string_view model_text, std::string_view urdf_text, const std::string& file_name, int line,
+                    std::string_view says) {
+  const ScratchDir dir;
+  const auto model = write_tiny_model(dir, model_text, urdf_text);
+  const RobotModel robot = load_robot_model(model);
+  ASSERT_EQ(robot.warnings.size(), 1u);
+  const std::string text = robot.warnings[0].text();
+  EXPECT_EQ(text.rfind((dir.path() / file_name).string() + ":" + std::to_string(line) + ":", 0), 0u) << text;
+  EXPECT_NE(text.find(says), std::string::npos) << text;
+  try {
+    load_robot_model(model, {.strict = true});
+    ADD_FAILURE() << "a strict load accepted: " << text;
+  } catch (const InputError& e) {
+    expect_error_at(e, dir.path() / file_name, line, says);
+    EXPECT_NE(std::string(e.what()).find("--strict"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ModelWarnings, TinyModelHasNone) {
+  const ScratchDir dir;
+  EXPECT_TRUE(load_robot_model(write_tiny_model(dir)).warnings.empty());
+}
+
+TEST(ModelWarnings, MovingLinksWithoutInertial) {
+  const std::string hand_inertial = R"(    <inertial>
+      <origin xyz="0.05 0 0" rpy="0 0 0"/>
+      <mass value="0.5"/>
+      <inertia ixx="0.001" ixy="0" ixz="0" iyy="0.001" iyz="0" izz="0.001"/>
+    </inertial>
+)";
+  const std::string urdf = replaced(std::string(kTinyUrdf), hand_inertial, "");
+  expect_warning(kTinyModel, urdf, "robot.urdf", line_of(urdf, "<link name=\"hand\">"),
+                 "moving links without <inertial>: 'hand' (line " + std::to_string(line_of(urdf, "<link name=\"hand\">")) + ")");
+}
+
+TEST(ModelWarnings, StiffnessOrDampingNotPositiveDefiniteAtRest) {
+  const std::string stiff = replaced(std::string(kTinyModel), "[\"2*k\", \"0\"]", "[\"-2*k\", \"0\"]");
+  expect_warning(stiff, kTinyUrdf, "model.yaml", line_of(stiff, "-2*k"), "K_s is not positive definite at the rest point");
+  const std::string damp = replaced(std::string(kTinyModel), "[\"10\", \"0\"]", "[\"0\", \"0\"]");
+  expect_warning(damp, kTinyUrdf, "model.yaml", line_of(damp, "damping:") + 1, "B_s is not positive definite at the rest point");
 }
 
 TEST(ModelErrors, UnknownTopLevelKey) {

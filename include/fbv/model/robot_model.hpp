@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "fbv/core/interval.hpp"
+#include "fbv/io/input_error.hpp"
 #include "fbv/model/expression.hpp"
 #include "fbv/model/payload.hpp"
 #include "fbv/model/rigid_body_model.hpp"
@@ -59,6 +60,19 @@ struct Suspension {
   }
 };
 
+// Something in a model the theorem can be stated for but that is probably not what the user
+// meant (a moving link without mass, a suspension that is no spring or damper at rest): reported
+// with its file and line, and refused only by a strict load.
+struct ModelWarning {
+  SourceLocation where;
+  std::string message;
+  std::string text() const { return InputError::format(where, message); }
+};
+
+struct ModelLoadOptions {
+  bool strict = false;  // the first warning is an InputError (`--strict`)
+};
+
 struct RobotModel {
   std::string name;                     // the URDF robot name
   std::filesystem::path model_file;
@@ -82,14 +96,19 @@ struct RobotModel {
 
   Suspension suspension;
   std::map<std::string, Interval> parameters;
+  std::vector<ModelWarning> warnings;  // in the order the loader found them
 
   int nq() const { return n_passive + n_active; }
   std::vector<Interval> domain() const;
   int coordinate_index(const std::string& name) const;  // -1 if unknown
 };
 
-// Reads a model file. Throws InputError (file, line, what to do) on any problem with the input.
-RobotModel load_robot_model(const std::filesystem::path& model_file);
+// Reads a model file. Throws InputError (file, line, what to do) on any problem with the input,
+// and on the first warning when options.strict. Errors besides the URDF's own: unknown or
+// undeclared joints (all of them in one message, with "did you mean" for close names), a locked
+// value outside its joint's limits. Warnings (RobotModel::warnings): moving links without
+// <inertial>; K_s or B_s not positive definite at the rest point x_p = 0.
+RobotModel load_robot_model(const std::filesystem::path& model_file, const ModelLoadOptions& options = {});
 
 // The robot carrying `payload` instead of its own (same link and placement; e.g. a smaller mass
 // range, or one admissible payload as a point range).

@@ -17,6 +17,7 @@ namespace fbv {
 struct UrdfLink {
   std::string name;
   Inertia<Interval> inertia;  // in the link frame; zero when the link has no <inertial>
+  bool has_inertial = false;  // a frame-only link has none (the loader warns if it moves)
   int line = 0;
 };
 
