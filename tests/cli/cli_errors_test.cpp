@@ -43,13 +43,13 @@ TEST(CliErrors, StrictTurnsModelWarningsIntoErrors) {
   const std::string text = replaced(std::string(kTinyModel), "[\"2*k\", \"0\"]", "[\"-2*k\", \"0\"]");
   const auto model = write_tiny_model(dir, text);
   const std::string where = model.string() + ":" + std::to_string(line_of(text, "-2*k")) + ":";
-  const Run warned = run_fbverify(dir, "info " + quoted(model));
+  const auto warned = run_fbverify(dir, "info " + quoted(model));
   EXPECT_EQ(warned.exit_code, exit_code::kSuccess) << warned.err;
   EXPECT_EQ(warned.err.rfind("fbverify: warning: " + where, 0), 0u) << warned.err;
   EXPECT_NE(warned.err.find("K_s is not positive definite"), std::string::npos) << warned.err;
   expect_bad_input(run_fbverify(dir, "info --strict " + quoted(model)), where, "K_s is not positive definite");
   expect_bad_input(run_fbverify(dir, "--strict info " + quoted(model)), where, "--strict");
-  const Run clean = run_fbverify(dir, "info --strict " + quoted(write_tiny_model(dir)));
+  const auto clean = run_fbverify(dir, "info --strict " + quoted(write_tiny_model(dir)));
   EXPECT_EQ(clean.exit_code, exit_code::kSuccess) << clean.err;
   EXPECT_EQ(clean.err, "");
 }
