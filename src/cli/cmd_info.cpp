@@ -1,6 +1,7 @@
 // fbverify info MODEL: what fbverify understood of a model file.
 #include <fmt/format.h>
 
+#include <cmath>
 #include <iostream>
 
 #include "cli/commands.hpp"
@@ -34,7 +35,27 @@ int info(const std::string& path) {
                              p.tensor ? std::string("the given tensor")
                                       : fmt::format("principal moments in [0, m * {:.6g}^2]", p.radius.midpoint()));
   }
+  if (m.base) {
+    // As `base:` reads it back from the merged body: what the dynamics use, not the text.
+    RoundingScope rounding;
+    const Eigen::Vector3d c = centre_of_mass(*m.base).unaryExpr([](const Interval& x) { return x.midpoint(); });
+    Eigen::Matrix3d i = rotational_about_com(*m.base).unaryExpr([](const Interval& x) { return x.midpoint(); });
+    // Reading back leaves round-off where the file has 0 (1e-17 beside 2.1): shown as the 0 it is.
+    const double scale = i.cwiseAbs().maxCoeff();
+    i = i.unaryExpr([scale](double x) { return std::fabs(x) <= 1e-12 * scale ? 0.0 : x; });
+    std::cout << fmt::format("  {:<16} {:.12g} (model file `base:`, moved by the passive joints about its frame's origin; "
+                             "COM [{:.6g}, {:.6g}, {:.6g}] m, inertia about the COM ixx {:.6g} iyy {:.6g} izz {:.6g} "
+                             "ixy {:.6g} ixz {:.6g} iyz {:.6g} kg m^2)\n",
+                             "(base)", m.base->mass.midpoint(), c[0], c[1], c[2], i(0, 0), i(1, 1), i(2, 2), i(0, 1),
+                             i(0, 2), i(1, 2));
+  }
   std::cout << fmt::format("  {:<16} {:.12g}{}\n", "total", m.total_mass.midpoint(), m.payload ? " (payload at its midpoint)" : "");
+  if (m.mount)
+    std::cout << fmt::format("mount: the URDF root link at xyz [{:.8g}, {:.8g}, {:.8g}] m, rpy [{:.8g}, {:.8g}, {:.8g}] rad "
+                             "in the base frame\n",
+                             m.mount->xyz[0].midpoint(), m.mount->xyz[1].midpoint(),
+                             m.mount->xyz[2].midpoint(), m.mount->rpy[0].midpoint(), m.mount->rpy[1].midpoint(),
+                             m.mount->rpy[2].midpoint());
   std::cout << fmt::format("gravity: [{:g}, {:g}, {:g}] m/s^2\n", m.rigid.gravity[0].midpoint(),
                            m.rigid.gravity[1].midpoint(), m.rigid.gravity[2].midpoint());
   std::cout << "preload: ";

@@ -77,7 +77,7 @@ class Loader {
     const YAML::Node& root = in_.root();
     in_.require_map(root, "model file");
     in_.allow_keys(root, {"urdf", "passive", "active", "locked", "gravity", "preload", "suspension",
-                          "parameters", "name", "link_override", "payload"});
+                          "parameters", "name", "link_override", "payload", "base", "mount"});
     model_.model_file = in_.file();
     model_.input_files.push_back(in_.file());
     const std::filesystem::path urdf_path = in_.relative_path(in_.require(root, "urdf"));
@@ -93,6 +93,8 @@ class Loader {
     check_every_moving_joint_is_declared(root["active"]);
     model_.rigid.gravity = in_.vector3(in_.require(root, "gravity"), "gravity");
     read_link_overrides(root["link_override"]);
+    read_base(root["base"]);
+    read_mount(root["mount"]);
     read_payload(root["payload"]);
     build_tree();
     warn_of_massless_moving_links();
@@ -304,12 +306,13 @@ class Loader {
       m.bodies.emplace_back();
     }
     const int root_body = model_.n_passive - 1;  // -1: the root link is the fixed world
+    if (model_.base) m.bodies[root_body] += *model_.base;  // read_base ensured root_body >= 0
     // Depth first with an explicit stack (a chain of fixed joints is as deep as the URDF has
     // links), in the order a recursion would take: a joint's rigid-body index is given when its
     // edge is taken, so the model (and every certificate's hash of it) does not depend on how
     // the walk is written.
     std::vector<Edge> pending;
-    attach_link(urdf_.root_link, root_body, Placement<Interval>{}, pending);
+    attach_link(urdf_.root_link, root_body, model_.mount ? model_.mount->placement : Placement<Interval>{}, pending);
     while (!pending.empty()) {
       const Edge e = std::move(pending.back());
       pending.pop_back();
@@ -337,7 +340,7 @@ class Loader {
     // dynamics index the coordinates by joint, and a missing one would corrupt memory.
     if (m.nq() != model_.nq())
       throw std::logic_error("fbverify bug: " + std::to_string(model_.nq() - m.nq()) + " coordinates were not attached");
-    model_.total_mass = Interval(0.0);
+    model_.total_mass = model_.base ? model_.base->mass : Interval(0.0);
     for (const auto& [name, mass] : model_.link_masses) model_.total_mass += mass;
   }
 
@@ -371,19 +374,43 @@ class Loader {
       const std::string name = in_.key(kv.first);
       auto it = urdf_.links.find(name);
       if (it == urdf_.links.end()) throw in_.error(kv.first, "no link '" + name + "' in " + urdf_.file.string() + link_list());
-      const YAML::Node& o = kv.second;
-      in_.require_map(o, "link_override");
-      in_.allow_keys(o, {"mass", "com", "inertia"});
-      const Interval mass = in_.number(in_.require(o, "mass"), "mass");
-      if (mass.lower() < 0.0) throw in_.error(o["mass"], "negative mass: masses must be >= 0");
-      const Vector3<Interval> com = in_.vector3(in_.require(o, "com"), "com");
-      const YAML::Node inertia = in_.require(o, "inertia");
-      in_.require_map(inertia, "inertia");
-      in_.allow_keys(inertia, {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"});
-      RoundingScope rounding;
-      it->second.inertia = inertia_from_com(mass, com, read_tensor(inertia));
+      it->second.inertia = read_body(kv.second, "link_override");
       it->second.has_inertial = true;
     }
+  }
+
+  // `{mass, com, inertia}`: a rigid body in its frame (COM in that frame, inertia about the COM).
+  Inertia<Interval> read_body(const YAML::Node& o, const std::string& what) const {
+    in_.require_map(o, what);
+    in_.allow_keys(o, {"mass", "com", "inertia"});
+    const Interval mass = in_.number(in_.require(o, "mass"), "mass");
+    if (mass.lower() < 0.0) throw in_.error(o["mass"], "negative mass: masses must be >= 0");
+    const Vector3<Interval> com = in_.vector3(in_.require(o, "com"), "com");
+    const YAML::Node inertia = in_.require(o, "inertia");
+    in_.require_map(inertia, "inertia");
+    in_.allow_keys(inertia, {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"});
+    RoundingScope rounding;
+    return inertia_from_com(mass, com, read_tensor(inertia));
+  }
+
+  // `base:` is the body the passive joints move, so without them it would be the fixed world.
+  void read_base(const YAML::Node& node) {
+    if (!node) return;
+    if (model_.n_passive == 0)
+      throw in_.error(node, "`base:` needs passive coordinates: it is the body they move (without them, leave it out)");
+    model_.base = read_body(node, "base");
+  }
+
+  // `mount: {xyz, rpy}`, URDF-style (each absent entry zero): the URDF root link's frame in the base frame.
+  void read_mount(const YAML::Node& node) {
+    if (!node) return;
+    in_.require_map(node, "mount");
+    in_.allow_keys(node, {"xyz", "rpy"});
+    Mount m;
+    m.xyz = node["xyz"] ? in_.vector3(node["xyz"], "mount xyz") : Vector3<Interval>::Zero();
+    m.rpy = node["rpy"] ? in_.vector3(node["rpy"], "mount rpy") : Vector3<Interval>::Zero();
+    m.placement = {rotation_from_rpy(m.rpy[0], m.rpy[1], m.rpy[2]), m.xyz};
+    model_.mount = m;
   }
 
   // A rotational inertia about a COM, URDF-style entries (off-diagonal ones default to 0).

@@ -199,6 +199,21 @@ TEST(ModelWarnings, StiffnessOrDampingNotPositiveDefiniteAtRest) {
   expect_warning(damp, kTinyUrdf, "model.yaml", line_of(damp, "damping:") + 1, "B_s is not positive definite at the rest point");
 }
 
+TEST(ModelErrors, BaseAndMountErrors) {
+  const std::string base = "base: {mass: 60, com: [0, 0, 0.1], inertia: {ixx: 2, iyy: 3, izz: 4}}\n";
+  // Without passive joints the base would be the fixed world (refused before `preload:` and
+  // `suspension:`, which need them too).
+  const std::string passive = "passive:\n  - {name: z, type: prismatic, axis: [0, 0, 1], range: [-0.1, 0.1]}\n"
+                              "  - {name: pitch, type: revolute, axis: [0, 1, 0], range: [-0.5, 0.5]}\n";
+  expect_model_error(passive, base, "base:", "`base:` needs passive coordinates");
+  expect_model_error("parameters:", "base: {mass: -1, com: [0, 0, 0], inertia: {ixx: 1, iyy: 1, izz: 1}}\nparameters:",
+                     "base:", "negative mass");
+  expect_model_error("parameters:", "base: {mass: 1, com: [0, 0, 0], inertia: {ixx: 1, iyy: 1, izz: 1, ixy: 5}}\nparameters:",
+                     "base:", "not positive semi-definite");
+  expect_model_error("parameters:", "mount: {xyz: [0, 0, 0.2], rpy: [0, 0]}\nparameters:", "mount:", "three");
+  expect_model_error("parameters:", "mount: {xyz: [0, 0, 0.2], ypr: [0, 0, 0]}\nparameters:", "mount:", "unknown key `ypr`");
+}
+
 TEST(ModelErrors, UnknownTopLevelKey) {
   expect_model_error("parameters:", "parameter:", "parameter:", "unknown key `parameter`");
 }

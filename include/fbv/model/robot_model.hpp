@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -73,6 +74,12 @@ struct ModelLoadOptions {
   bool strict = false;  // the first warning is an InputError (`--strict`)
 };
 
+// Where the URDF root link sits on the base (`mount:`): its frame in the base frame.
+struct Mount {
+  Vector3<Interval> xyz, rpy;     // as written (enclosed decimals), for display
+  Placement<Interval> placement;  // rotation_from_rpy(rpy), xyz
+};
+
 struct RobotModel {
   std::string name;                     // the URDF robot name
   std::filesystem::path model_file;
@@ -86,6 +93,11 @@ struct RobotModel {
   std::vector<LockedJoint> locked;
   std::map<std::string, Interval> link_masses;  // after merging fixed/locked links, by URDF link
   std::optional<Payload> payload;               // included in `rigid` and total_mass
+  // The vehicle body of `base:`, in the base frame (whose origin is the passive joints' pivot;
+  // with no `base:`, the URDF root link's frame is that frame): included in `rigid` and
+  // total_mass. `mount:` places the URDF root link on it (absent: at the base frame).
+  std::optional<Inertia<Interval>> base;
+  std::optional<Mount> mount;
   Interval total_mass;
 
   // Coordinates whose constant weight term the spring preload cancels (docs/method.md, "Preload"):
