@@ -200,21 +200,29 @@ Verdict verdict_of(const std::vector<ConditionResult>& conditions) {
 
 namespace {
 
-// The point of a grid over (0, a] (a of (51), the ceiling of (50)) that maximises the smallest
-// relative margin of the conditions `counts` selects.
+// The point of a grid that maximises the smallest relative margin of the conditions `counts`
+// selects. The grid lies inside the proven range (50) when there is one: where the gains fail a
+// condition by the same amount at every alpha (a PD's (45)), the best score ties over a stretch
+// reaching below the range's lower end, and an alpha there would add a violation of (50) that
+// the gains do not have (a PD file got 0.0133 outside (0.0156, 3.10)). With no proven range,
+// the grid is over (0, a] (a of (51), the ceiling of (50)).
 template <class Counts>
 std::optional<double> best_alpha(const ConditionConstants& c, const Gains& g, Counts counts) {
-  double ceiling;
+  double floor = 0.0, ceiling;
   {
     RoundingScope rounding;
+    const AlphaRange range = alpha_range(c);
     const Interval a = sqrt(positive_part(c.K_min - (c.k_g + c.k_K * c.k_x)) / c.lambda_max_H);
     ceiling = std::isfinite(a.upper()) && a.upper() > 0 ? a.upper() : 10.0;
+    if (range.exists) floor = range.lower.upper(), ceiling = range.upper.lower();
   }
   std::optional<double> best;
   double best_score = -kInf;
   constexpr int kSteps = 400;
   for (int s = 1; s < kSteps; ++s) {
-    const double alpha = ceiling * s / kSteps;
+    const double alpha = floor + (ceiling - floor) * s / kSteps;
+    if (!(alpha > floor && alpha < ceiling)) continue;  // a range narrower than the rounding
+
     double score = kInf;
     for (const auto& r : evaluate_conditions(c, g, Interval(alpha))) {
       if (!counts(r)) continue;

@@ -139,5 +139,28 @@ TEST(Conditions, ChosenAlphaCertifiesWhenOneExists) {
   EXPECT_EQ(verdict_of(evaluate_conditions(c, g, Interval(*alpha))), Verdict::kCertified);
 }
 
+// Gains that fail a condition at every alpha (a PD's (45), gains far too weak for (46), (47))
+// tie the best score over a stretch that may leave (50): the chosen alpha stays inside the proven
+// range, so the report does not add a violation of (50) that the gains do not have.
+TEST(Conditions, ChosenAlphaLiesInsideTheProvenRange) {
+  const ConditionConstants c = point_constants();
+  const AlphaRange range = alpha_range(c);
+  ASSERT_TRUE(range.exists);
+  Gains pd = scalar_gains(85, 0, 16);
+  pd.integral_off = {"Joint_1", "Joint_2", "Joint_3"};
+  for (const Gains& g : {pd, scalar_gains(85, 0, 16), scalar_gains(1, 1, 1), scalar_gains(1e4, 1e-3, 0.5),
+                         scalar_gains(120, 25, 40)}) {
+    const AlphaOfGains alpha = alpha_of_gains(c, g);
+    EXPECT_TRUE(alpha.chosen);
+    EXPECT_GT(alpha.alpha, range.lower.upper()) << alpha.alpha;
+    EXPECT_LT(alpha.alpha, range.upper.lower()) << alpha.alpha;
+    EXPECT_EQ(find(evaluate_conditions(c, g, alpha.enclosure), "50").truth, Truth::kHolds) << alpha.alpha;
+  }
+  const auto suspension_alpha = choose_suspension_alpha(c);
+  ASSERT_TRUE(suspension_alpha);
+  EXPECT_GT(*suspension_alpha, range.lower.upper());
+  EXPECT_LT(*suspension_alpha, range.upper.lower());
+}
+
 }  // namespace
 }  // namespace fbv

@@ -64,7 +64,8 @@ const char* to_string(Verdict v);
 Verdict verdict_of(const std::vector<ConditionResult>& conditions);
 
 // The alpha to certify with when the gains do not fix one: the point of the proven range (50)
-// that maximises the smallest relative margin of the deciding conditions.
+// that maximises the smallest relative margin of the deciding conditions; always strictly inside
+// that range when it is proven non-empty, also for gains that fail other conditions.
 std::optional<double> choose_alpha(const ConditionConstants& c, const Gains& gains);
 
 // The alpha a gains file is certified with: its own `alpha:` (an enclosure of the decimal), else
