@@ -86,7 +86,8 @@ TEST_P(MujocoOracle, MassMatrixAndBiasForcesMatchFbverify) {
 }
 
 INSTANTIATE_TEST_SUITE_P(ShippedModels, MujocoOracle,
-                         ::testing::Values("planar/model.yaml", "rover/model.yaml", "rover/model-wrist.yaml"),
+                         ::testing::Values("planar/model.yaml", "rover/model.yaml", "rover/model-wrist.yaml",
+                                           "jaco-on-rover/model.yaml", "jaco-on-rover/model-3-joints.yaml"),
                          [](const auto& info) {
                            std::string name = info.param;
                            for (char& c : name)
