@@ -66,9 +66,9 @@ rover_budget=(--time-limit 0 --max-boxes "$ROVER_BOXES")
 fbv_json constants-planar constants models/planar/model.yaml --only k_C --only k_B "${planar_budget[@]}"
 # The authors computed their constants with the wrist active (docs/method.md, "The two case studies").
 fbv_json constants-rover-wrist constants models/rover/model-wrist.yaml "${rover_budget[@]}"
-# `info` has no JSON: its total mass as a constant.
-[ "$REUSE" = 1 ] || "$fbv" info models/rover/model-wrist.yaml |
-  awk '$1 == "total" {print "{\"constants\": {\"total_mass\": {\"lower\": " $2 ", \"upper\": " $2 ", \"sense\": \"value\", \"status\": \"exact\"}}}"}' \
+# The model's total mass (the enclosure of its decimals), in the form of a constant.
+[ "$REUSE" = 1 ] || "$fbv" info --json models/rover/model-wrist.yaml |
+  jq '{constants: {total_mass: {lower: .total_mass[0], upper: .total_mass[1], sense: "value", status: "exact"}}}' \
   >"$runs/info-rover-wrist.json"
 
 # GAINS name | file | --model (or empty) | label | budget (planar or rover)

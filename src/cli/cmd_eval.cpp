@@ -126,20 +126,21 @@ std::string format_value(const nlohmann::json& v) {
   return fmt::format("{:.10g}", v.get<double>());
 }
 
+// Each matrix and vector in columns as wide as its widest entry (an enclosure "[lo, hi]" is
+// often wider than any fixed width), two spaces apart, right-aligned.
 void print_human(const nlohmann::json& j) {
   std::cout << "coordinates:";
   for (const auto& c : j["coordinates"]) std::cout << " " << c.get<std::string>();
   std::cout << "\n";
   for (const char* key : {"H", "g", "dg_dx", "Cqd", "K_s", "B_s"}) {
     const bool matrix = std::string(key) != "g" && std::string(key) != "Cqd";
+    const nlohmann::json rows = matrix ? j[key] : nlohmann::json::array({j[key]});
+    std::size_t width = 0;
+    for (const auto& row : rows)
+      for (const auto& e : row) width = std::max(width, format_value(e).size());
     std::cout << key << ":\n";
-    if (matrix) {
-      for (const auto& row : j[key]) {
-        for (const auto& e : row) std::cout << fmt::format("{:>28}", format_value(e));
-        std::cout << "\n";
-      }
-    } else {
-      for (const auto& e : j[key]) std::cout << fmt::format("{:>28}", format_value(e));
+    for (const auto& row : rows) {
+      for (const auto& e : row) std::cout << fmt::format("  {:>{}}", format_value(e), width);
       std::cout << "\n";
     }
   }

@@ -1,8 +1,10 @@
-// fbverify info MODEL: what fbverify understood of a model file.
+// fbverify info MODEL [--json]: what fbverify understood of a model file, as text or as JSON
+// for scripts (every number the enclosure the model holds, as [lower, upper]).
 #include <fmt/format.h>
 
 #include <cmath>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
 #include "fbv/exit_codes.hpp"
@@ -13,8 +15,67 @@ namespace {
 
 std::string type_name(JointType t) { return t == JointType::kPrismatic ? "prismatic" : "revolute"; }
 
-int info(const std::string& path) {
+nlohmann::json vector_json(const Vector3<Interval>& v) {
+  return nlohmann::json::array({interval_json(v[0]), interval_json(v[1]), interval_json(v[2])});
+}
+
+nlohmann::json tensor_json(const Matrix3<Interval>& t) {
+  return {{"ixx", interval_json(t(0, 0))}, {"iyy", interval_json(t(1, 1))}, {"izz", interval_json(t(2, 2))},
+          {"ixy", interval_json(t(0, 1))}, {"ixz", interval_json(t(0, 2))}, {"iyz", interval_json(t(1, 2))}};
+}
+
+// The keys mirror the text form's sections; docs/cli.md lists them.
+nlohmann::json info_json(const RobotModel& m) {
+  RoundingScope rounding;
+  nlohmann::json j;
+  j["name"] = m.name;
+  j["model_file"] = m.model_file.string();
+  j["urdf_file"] = m.urdf_file.string();
+  j["coordinates"] = nlohmann::json::array();
+  for (const auto& c : m.coordinates)
+    j["coordinates"].push_back({{"name", c.name},
+                                {"role", c.role == CoordinateRole::kPassive ? "passive" : "active"},
+                                {"type", type_name(c.type)},
+                                {"axis", {c.axis[0], c.axis[1], c.axis[2]}},
+                                {"domain", interval_json(c.range)},
+                                {"from", c.range_source}});
+  j["locked"] = nlohmann::json::array();
+  for (const auto& l : m.locked) j["locked"].push_back({{"name", l.name}, {"value", interval_json(l.value)}});
+  j["link_masses"] = nlohmann::json::object();
+  for (const auto& [name, mass] : m.link_masses) j["link_masses"][name] = interval_json(mass);
+  j["base"] = m.base ? nlohmann::json{{"mass", interval_json(m.base->mass)},
+                                      {"com", vector_json(centre_of_mass(*m.base))},
+                                      {"inertia", tensor_json(rotational_about_com(*m.base))}}
+                     : nlohmann::json();
+  j["mount"] = m.mount ? nlohmann::json{{"xyz", vector_json(m.mount->xyz)}, {"rpy", vector_json(m.mount->rpy)}}
+                       : nlohmann::json();
+  j["payload"] = m.payload ? nlohmann::json{{"link", m.payload->link},
+                                            {"mass", interval_json(m.payload->mass.hull())},
+                                            {"com", nlohmann::json::array({interval_json(m.payload->com[0].hull()),
+                                                                           interval_json(m.payload->com[1].hull()),
+                                                                           interval_json(m.payload->com[2].hull())})}}
+                           : nlohmann::json();
+  j["total_mass"] = interval_json(m.total_mass);
+  j["gravity"] = vector_json(m.rigid.gravity);
+  j["preload"] = nlohmann::json::array();
+  for (std::size_t k = 0; k < m.weight_cancelled.size(); ++k)
+    j["preload"].push_back({{"coordinate", m.coordinates[m.weight_cancelled[k]].name},
+                            {"cancelled_weight", interval_json(m.cancelled_weight[k])}});
+  j["parameters"] = nlohmann::json::object();
+  for (const auto& [name, v] : m.parameters) j["parameters"][name] = interval_json(v);
+  j["suspension"] = m.suspension.n > 0 ? nlohmann::json{{"n", m.suspension.n}, {"file", m.suspension.file.string()}}
+                                       : nlohmann::json();
+  j["warnings"] = nlohmann::json::array();
+  for (const auto& w : m.warnings) j["warnings"].push_back(w.text());
+  return j;
+}
+
+int info(const std::string& path, bool json) {
   const RobotModel m = load_model(path);
+  if (json) {
+    std::cout << info_json(m).dump(2) << "\n";
+    return exit_code::kSuccess;
+  }
   std::cout << fmt::format("model {}  ({}; URDF {})\n", m.name, m.model_file.string(), m.urdf_file.string());
   std::cout << fmt::format("\n{:<12} {:<8} {:<10} {:<22} {:<26} {}\n", "coordinate", "role", "type", "axis",
                            "domain", "from");
@@ -80,8 +141,10 @@ int info(const std::string& path) {
 void register_info(CLI::App& app, CommandRunner& runner) {
   auto* cmd = app.add_subcommand("info", "show the coordinates, domain, masses and suspension of a model");
   static std::string model;
+  static bool json = false;
   cmd->add_option("model", model, "model file (YAML)")->required();
-  cmd->callback([&runner] { runner = [] { return guarded([] { return info(model); }); }; });
+  cmd->add_flag("--json", json, "JSON output (for scripts)");
+  cmd->callback([&runner] { runner = [] { return guarded([] { return info(model, json); }); }; });
 }
 
 }  // namespace fbv::cli
