@@ -61,7 +61,7 @@ std::optional<std::string> closest_name(const std::string& name, const std::vect
   std::optional<std::string> best;
   std::size_t best_distance = std::max<std::size_t>(2, name.size() / 4) + 1;
   for (const auto& c : candidates) {
-    const bool tail = c.size() > name.size() && c.ends_with(name) && !name.empty();
+    const bool tail = name.size() >= 3 && c.size() > name.size() && c.ends_with(name);  // "1" is no name's tail
     const std::size_t d = tail ? 1 : edit_distance(name, c);
     if (d < best_distance) best_distance = d, best = c;
   }
@@ -272,9 +272,12 @@ class Loader {
       SourceLocation at = (stiffness ? s.stiffness_at_source : s.damping_at_source).front();
       at.column = 0;
       at.context = stiffness ? "suspension stiffness" : "suspension damping";
-      const double smallest = symmetric_eigenvalue_bounds(m).min_upper;
-      warn(at, std::string(stiffness ? "K_s" : "B_s") + " is not positive definite at the rest point x_p = 0 (its symmetric " +
-                   "part has an eigenvalue <= " + std::to_string(smallest) + "): " +
+      // The enclosure of the smallest eigenvalue: below 0 at its top, the matrix is certainly not
+      // positive definite; straddling 0, its parameter ranges leave it undecided.
+      const EigenvalueBounds bounds = symmetric_eigenvalue_bounds(m);
+      warn(at, std::string(stiffness ? "K_s" : "B_s") + " is not positive definite at the rest point x_p = 0 (the smallest " +
+                   "eigenvalue of its symmetric part lies in [" + fmt::format("{:.6g}, {:.6g}", bounds.min_lower, bounds.min_upper) +
+                   "]): " +
                    (stiffness ? "the springs do not hold the base at rest" : "some passive motion is not damped") +
                    "; check the signs and units of the entries");
     }

@@ -144,6 +144,9 @@ TEST(ModelErrors, DidYouMeanFindsPrefixedNamesOnly) {
   EXPECT_NE(std::string(e.what()).find("no joint 'elbow_lift' in robot.urdf;"), std::string::npos) << e.what();
   EXPECT_EQ(std::string(e.what()).find("did you mean"), std::string::npos) << e.what();
   EXPECT_NE(std::string(e.what()).find("(its joints: shoulder wrist)"), std::string::npos) << e.what();
+  // A letter is the tail of many names, a suggestion of none.
+  const InputError letter = load_error(write_tiny_model(dir, replaced(std::string(kTinyModel), "active: [shoulder]", "active: [r]")));
+  EXPECT_EQ(std::string(letter.what()).find("did you mean"), std::string::npos) << letter.what();
 }
 
 // A locked joint's body is built at its value: outside the URDF limits it is a pose the arm cannot take.
