@@ -1,13 +1,16 @@
 // Model file (YAML, docs/model-format.md) → RobotModel: passive virtual joints above the URDF
 // root, the active arm, locked and fixed joints merged into rigid bodies, gravity, preload,
 // suspension matrices and the domain.
+#include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <optional>
 #include <set>
 #include <stdexcept>
 
 #include "fbv/io/input_error.hpp"
+#include "fbv/linalg/symmetric_eigen_bounds.hpp"
 #include "fbv/model/robot_model.hpp"
 #include "fbv/model/urdf_reader.hpp"
 #include "fbv/io/yaml_input.hpp"
@@ -36,16 +39,45 @@ JointType joint_type_of(UrdfJoint::Kind k) {
   return k == UrdfJoint::Kind::kPrismatic ? JointType::kPrismatic : JointType::kRevolute;
 }
 
+// Levenshtein distance, for "did you mean": joint names are short, so the quadratic table is cheap.
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+// The candidate a mistyped `name` most likely meant: a few edits away, or the full name of which
+// `name` is the tail (`joint_1` for `j2n6s300_joint_1`, as vendors prefix their joints).
+std::optional<std::string> closest_name(const std::string& name, const std::vector<std::string>& candidates) {
+  std::optional<std::string> best;
+  std::size_t best_distance = std::max<std::size_t>(2, name.size() / 4) + 1;
+  for (const auto& c : candidates) {
+    const bool tail = name.size() >= 3 && c.size() > name.size() && c.ends_with(name);  // "1" is no name's tail
+    const std::size_t d = tail ? 1 : edit_distance(name, c);
+    if (d < best_distance) best_distance = d, best = c;
+  }
+  return best;
+}
+
 class Loader {
  public:
-  explicit Loader(const std::filesystem::path& file) : in_(file) {}
+  Loader(const std::filesystem::path& file, const ModelLoadOptions& options) : in_(file), options_(options) {}
 
   RobotModel load() {
     RoundingScope rounding;
     const YAML::Node& root = in_.root();
     in_.require_map(root, "model file");
     in_.allow_keys(root, {"urdf", "passive", "active", "locked", "gravity", "preload", "suspension",
-                          "parameters", "name", "link_override", "payload"});
+                          "parameters", "name", "link_override", "payload", "base", "mount"});
     model_.model_file = in_.file();
     model_.input_files.push_back(in_.file());
     const std::filesystem::path urdf_path = in_.relative_path(in_.require(root, "urdf"));
@@ -61,11 +93,15 @@ class Loader {
     check_every_moving_joint_is_declared(root["active"]);
     model_.rigid.gravity = in_.vector3(in_.require(root, "gravity"), "gravity");
     read_link_overrides(root["link_override"]);
+    read_base(root["base"]);
+    read_mount(root["mount"]);
     read_payload(root["payload"]);
     build_tree();
+    warn_of_massless_moving_links();
     place_payload(root["payload"]);
     read_preload(root["preload"]);
     read_suspension(root["suspension"]);
+    warn_of_suspension_at_rest();
     return std::move(model_);
   }
 
@@ -119,7 +155,10 @@ class Loader {
         if (a["range"]) range = in_.range(a["range"], "range");
       }
       const UrdfJoint* j = urdf_.joint(name);
-      if (!j) throw in_.error(a, "no joint '" + name + "' in " + urdf_.file.string() + joint_list());
+      if (!j) {
+        unknown_joints_.push_back({name, a});
+        continue;
+      }
       if (j->kind == UrdfJoint::Kind::kFixed)
         throw in_.error(a, "joint '" + name + "' is fixed in the URDF and cannot be active");
       Coordinate c;
@@ -150,9 +189,20 @@ class Loader {
     for (const auto& kv : node) {
       const std::string name = in_.key(kv.first);
       const UrdfJoint* j = urdf_.joint(name);
-      if (!j) throw in_.error(kv.first, "no joint '" + name + "' in " + urdf_.file.string() + joint_list());
+      if (!j) {
+        unknown_joints_.push_back({name, kv.first});
+        continue;
+      }
       if (model_.coordinate_index(name) >= 0) throw in_.error(kv.first, "joint '" + name + "' is both active and locked");
-      model_.locked.push_back({name, in_.number(kv.second, "locked value")});
+      const Interval value = in_.number(kv.second, "locked value");
+      // The rigid body of a locked joint is built at its value: outside the limits the arm is in a
+      // pose it cannot take, so no bound on it is about the real arm.
+      if (j->lower && j->upper && (value.upper() < j->lower->lower() || value.lower() > j->upper->upper()))
+        throw in_.error(kv.second, "locked value " + in_.text(kv.second) + " of joint '" + name + "' is outside its <limit> [" +
+                                       fmt::format("{:.10g}", j->lower->midpoint()) + ", " + fmt::format("{:.10g}", j->upper->midpoint()) + "] (" +
+                                       urdf_.file.filename().string() + " line " + std::to_string(j->line) +
+                                       "): lock it at a value inside the limits");
+      model_.locked.push_back({name, value});
     }
   }
 
@@ -165,14 +215,77 @@ class Loader {
     model_.coordinates.push_back(c);
   }
 
-  // Reported at `active:`, the list the joint is missing from (or `locked:` is to be added next to).
+  // One error for every name in `active:`/`locked:` that is no URDF joint and every moving URDF
+  // joint that is neither (a user fixing them one run at a time would need as many runs), at the
+  // first unknown name, else at `active:`, the list the joints are missing from. An unknown name
+  // close to a joint is most likely that joint mistyped: "did you mean" names it.
   void check_every_moving_joint_is_declared(const YAML::Node& active) const {
+    std::vector<std::string> undeclared, joint_names;
     for (const auto& j : urdf_.joints) {
+      joint_names.push_back(j.name);
       if (j.kind == UrdfJoint::Kind::kFixed || model_.coordinate_index(j.name) >= 0 || locked_value(j.name)) continue;
-      throw in_.error(active, "URDF joint '" + j.name + "' (" + urdf_.file.filename().string() + " line " +
-                                  std::to_string(j.line) + ") is neither active nor locked: add it to `active:` or to `locked: {" +
-                                  j.name + ": 0}`");
+      undeclared.push_back("'" + j.name + "' (line " + std::to_string(j.line) + ")");
     }
+    if (unknown_joints_.empty() && undeclared.empty()) return;
+    std::string message;
+    for (const auto& u : unknown_joints_) {
+      message += (message.empty() ? "" : "; ") + std::string("no joint '") + u.name + "' in " + urdf_.file.filename().string();
+      if (const auto close = closest_name(u.name, joint_names)) message += " (did you mean '" + *close + "'?)";
+    }
+    if (!undeclared.empty()) {
+      std::string list;
+      for (const auto& u : undeclared) list += (list.empty() ? "" : ", ") + u;
+      message += (message.empty() ? "" : "; ") + std::string("URDF joints neither active nor locked: ") + list +
+                 " in " + urdf_.file.filename().string() + ": add each to `active:` or to `locked: {name: value}`";
+    }
+    if (!unknown_joints_.empty()) message += joint_list();
+    throw in_.error(unknown_joints_.empty() ? active : unknown_joints_.front().where, message);
+  }
+
+  // A link that moves but has no <inertial> gets no mass: right for a frame-only link (an end
+  // effector frame), wrong for a link whose inertial data was forgotten. All in one warning, at
+  // the first of them in the URDF.
+  void warn_of_massless_moving_links() {
+    if (massless_moving_links_.empty()) return;
+    std::sort(massless_moving_links_.begin(), massless_moving_links_.end(),
+              [](const UrdfLink* a, const UrdfLink* b) { return a->line < b->line; });
+    std::string list;
+    for (const UrdfLink* l : massless_moving_links_)
+      list += (list.empty() ? "" : ", ") + ("'" + l->name + "' (line " + std::to_string(l->line) + ")");
+    warn({urdf_.file.string(), massless_moving_links_.front()->line},
+         "moving links without <inertial>: " + list +
+             ": fbverify gives them no mass; add <inertial> to any that has one (frame-only links need none)");
+  }
+
+  // A K_s that is not positive definite at rest makes the rest point no stable equilibrium of the
+  // springs, and a B_s that is not damps some passive motion not at all: both are more often a sign
+  // or unit mistake than a real suspension, yet the theorem can still be stated for them.
+  void warn_of_suspension_at_rest() {
+    const Suspension& s = model_.suspension;
+    if (s.n == 0) return;
+    const std::vector<Interval> rest(s.n, Interval(0.0));
+    for (int i = 0; i < s.n; ++i)
+      if (!model_.coordinates[i].range.contains(0.0)) return;  // no rest point in the domain to look at
+    for (const bool stiffness : {true, false}) {
+      const IntervalMatrixX m = symmetric_part(stiffness ? s.stiffness_at<Interval>(rest) : s.damping_at<Interval>(rest));
+      if (certainly_positive_definite(m)) continue;
+      SourceLocation at = (stiffness ? s.stiffness_at_source : s.damping_at_source).front();
+      at.column = 0;
+      at.context = stiffness ? "suspension stiffness" : "suspension damping";
+      // The enclosure of the smallest eigenvalue: below 0 at its top, the matrix is certainly not
+      // positive definite; straddling 0, its parameter ranges leave it undecided.
+      const EigenvalueBounds bounds = symmetric_eigenvalue_bounds(m);
+      warn(at, std::string(stiffness ? "K_s" : "B_s") + " is not positive definite at the rest point x_p = 0 (the smallest " +
+                   "eigenvalue of its symmetric part lies in [" + fmt::format("{:.6g}, {:.6g}", bounds.min_lower, bounds.min_upper) +
+                   "]): " +
+                   (stiffness ? "the springs do not hold the base at rest" : "some passive motion is not damped") +
+                   "; check the signs and units of the entries");
+    }
+  }
+
+  void warn(const SourceLocation& where, const std::string& message) {
+    if (options_.strict) throw InputError(where, message + " (an error with --strict)");
+    model_.warnings.push_back({where, message});
   }
 
   const Interval* locked_value(const std::string& name) const {
@@ -196,12 +309,13 @@ class Loader {
       m.bodies.emplace_back();
     }
     const int root_body = model_.n_passive - 1;  // -1: the root link is the fixed world
+    if (model_.base) m.bodies[root_body] += *model_.base;  // read_base ensured root_body >= 0
     // Depth first with an explicit stack (a chain of fixed joints is as deep as the URDF has
     // links), in the order a recursion would take: a joint's rigid-body index is given when its
     // edge is taken, so the model (and every certificate's hash of it) does not depend on how
     // the walk is written.
     std::vector<Edge> pending;
-    attach_link(urdf_.root_link, root_body, Placement<Interval>{}, pending);
+    attach_link(urdf_.root_link, root_body, model_.mount ? model_.mount->placement : Placement<Interval>{}, pending);
     while (!pending.empty()) {
       const Edge e = std::move(pending.back());
       pending.pop_back();
@@ -229,7 +343,7 @@ class Loader {
     // dynamics index the coordinates by joint, and a missing one would corrupt memory.
     if (m.nq() != model_.nq())
       throw std::logic_error("fbverify bug: " + std::to_string(model_.nq() - m.nq()) + " coordinates were not attached");
-    model_.total_mass = Interval(0.0);
+    model_.total_mass = model_.base ? model_.base->mass : Interval(0.0);
     for (const auto& [name, mass] : model_.link_masses) model_.total_mass += mass;
   }
 
@@ -244,6 +358,7 @@ class Loader {
   void attach_link(const std::string& link, int body, const Placement<Interval>& in_body, std::vector<Edge>& pending) {
     const UrdfLink& l = urdf_.links.at(link);
     model_.link_masses[link] = l.inertia.mass;
+    if (body >= 0 && !l.has_inertial) massless_moving_links_.push_back(&l);
     if (body >= 0) model_.rigid.bodies[body] += act(in_body, l.inertia);
     if (model_.payload && model_.payload->link == link) {
       model_.payload->body = body;
@@ -262,18 +377,43 @@ class Loader {
       const std::string name = in_.key(kv.first);
       auto it = urdf_.links.find(name);
       if (it == urdf_.links.end()) throw in_.error(kv.first, "no link '" + name + "' in " + urdf_.file.string() + link_list());
-      const YAML::Node& o = kv.second;
-      in_.require_map(o, "link_override");
-      in_.allow_keys(o, {"mass", "com", "inertia"});
-      const Interval mass = in_.number(in_.require(o, "mass"), "mass");
-      if (mass.lower() < 0.0) throw in_.error(o["mass"], "negative mass: masses must be >= 0");
-      const Vector3<Interval> com = in_.vector3(in_.require(o, "com"), "com");
-      const YAML::Node inertia = in_.require(o, "inertia");
-      in_.require_map(inertia, "inertia");
-      in_.allow_keys(inertia, {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"});
-      RoundingScope rounding;
-      it->second.inertia = inertia_from_com(mass, com, read_tensor(inertia));
+      it->second.inertia = read_body(kv.second, "link_override");
+      it->second.has_inertial = true;
     }
+  }
+
+  // `{mass, com, inertia}`: a rigid body in its frame (COM in that frame, inertia about the COM).
+  Inertia<Interval> read_body(const YAML::Node& o, const std::string& what) const {
+    in_.require_map(o, what);
+    in_.allow_keys(o, {"mass", "com", "inertia"});
+    const Interval mass = in_.number(in_.require(o, "mass"), "mass");
+    if (mass.lower() < 0.0) throw in_.error(o["mass"], "negative mass: masses must be >= 0");
+    const Vector3<Interval> com = in_.vector3(in_.require(o, "com"), "com");
+    const YAML::Node inertia = in_.require(o, "inertia");
+    in_.require_map(inertia, "inertia");
+    in_.allow_keys(inertia, {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"});
+    RoundingScope rounding;
+    return inertia_from_com(mass, com, read_tensor(inertia));
+  }
+
+  // `base:` is the body the passive joints move, so without them it would be the fixed world.
+  void read_base(const YAML::Node& node) {
+    if (!node) return;
+    if (model_.n_passive == 0)
+      throw in_.error(node, "`base:` needs passive coordinates: it is the body they move (without them, leave it out)");
+    model_.base = read_body(node, "base");
+  }
+
+  // `mount: {xyz, rpy}`, URDF-style (each absent entry zero): the URDF root link's frame in the base frame.
+  void read_mount(const YAML::Node& node) {
+    if (!node) return;
+    in_.require_map(node, "mount");
+    in_.allow_keys(node, {"xyz", "rpy"});
+    Mount m;
+    m.xyz = node["xyz"] ? in_.vector3(node["xyz"], "mount xyz") : Vector3<Interval>::Zero();
+    m.rpy = node["rpy"] ? in_.vector3(node["rpy"], "mount rpy") : Vector3<Interval>::Zero();
+    m.placement = {rotation_from_rpy(m.rpy[0], m.rpy[1], m.rpy[2]), m.xyz};
+    model_.mount = m;
   }
 
   // A rotational inertia about a COM, URDF-style entries (off-diagonal ones default to 0).
@@ -482,10 +622,18 @@ class Loader {
     return s + ")";
   }
 
+  struct UnknownJoint {
+    std::string name;
+    YAML::Node where;
+  };
+
   YamlInput in_;
+  ModelLoadOptions options_;
   UrdfRobot urdf_;
   RobotModel model_;
   std::vector<Vector3<Interval>> passive_axes_;
+  std::vector<UnknownJoint> unknown_joints_;           // in `active:` or `locked:`, reported together
+  std::vector<const UrdfLink*> massless_moving_links_;
 };
 
 }  // namespace
@@ -502,7 +650,9 @@ int RobotModel::coordinate_index(const std::string& n) const {
   return -1;
 }
 
-RobotModel load_robot_model(const std::filesystem::path& model_file) { return Loader(model_file).load(); }
+RobotModel load_robot_model(const std::filesystem::path& model_file, const ModelLoadOptions& options) {
+  return Loader(model_file, options).load();
+}
 
 RobotModel with_passive_domain_scaled(const RobotModel& robot, double s) {
   RobotModel r = robot;

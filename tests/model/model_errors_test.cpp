@@ -82,15 +82,28 @@ TEST(ModelErrors, MalformedUrdfXml) {
 }
 
 // The suggested command must not write over its own input.
+// xacro is recognised by what only xacro reads (a `xacro:` element, `${...}`, `$(...)`), and
+// the error is at the first of them with the command that expands the file.
 TEST(ModelErrors, XacroFileNamesTheXacroCommand) {
-  const std::string xacro = "<robot name=\"tiny\" xmlns:xacro=\"http://www.ros.org/wiki/xacro\">";
-  expect_urdf_error("<robot name=\"tiny\">", xacro, "<robot", "`xacro robot.urdf > robot.expanded.urdf`");
+  const std::string property = "<xacro:property name=\"l\" value=\"0.4\"/>\n  <link name=\"base\">";
+  expect_urdf_error("<link name=\"base\">", property, "<xacro:property", "`xacro robot.urdf > robot.expanded.urdf`");
+  expect_urdf_error("<origin xyz=\"0.4 0 0\" rpy=\"0 0 0\"/>", "<origin xyz=\"${l} 0 0\" rpy=\"0 0 0\"/>",
+                    "${l}", "this is a xacro file");
+  expect_urdf_error("<mass value=\"0.5\"/>", "<mass value=\"$(arg hand_mass)\"/>", "$(arg", "this is a xacro file");
   const ScratchDir dir;
-  const std::string text = replaced(std::string(kTinyUrdf), "<robot name=\"tiny\">", xacro);
+  const std::string text = replaced(std::string(kTinyUrdf), "<link name=\"base\">", property);
   dir.write("robot.urdf.xacro", text);
   const auto model = dir.write("model.yaml", replaced(std::string(kTinyModel), "urdf: robot.urdf", "urdf: robot.urdf.xacro"));
-  expect_error_at(load_error(model), dir.path() / "robot.urdf.xacro", line_of(text, "<robot"),
+  expect_error_at(load_error(model), dir.path() / "robot.urdf.xacro", line_of(text, "<xacro:property"),
                   "`xacro robot.urdf.xacro > robot.urdf`");
+}
+
+// Expanded URDFs keep the namespace declaration (the Jaco 2 file does): it is no reason to refuse them.
+TEST(ModelErrors, XacroNamespaceAloneIsAPlainUrdf) {
+  const ScratchDir dir;
+  const std::string urdf = replaced(std::string(kTinyUrdf), "<robot name=\"tiny\">",
+                                    "<robot name=\"tiny\" xmlns:xacro=\"http://www.ros.org/wiki/xacro\">");
+  EXPECT_EQ(load_robot_model(write_tiny_model(dir, kTinyModel, urdf)).n_active, 1);
 }
 
 TEST(ModelErrors, UnknownActiveJoint) {
@@ -102,7 +115,106 @@ TEST(ModelErrors, UnknownLockedJoint) {
 }
 
 TEST(ModelErrors, MovingJointNeitherActiveNorLocked) {
-  expect_model_error("locked: {wrist: 0}\n", "", "active:", "'wrist'");
+  expect_model_error("locked: {wrist: 0}\n", "", "active:", "'wrist' (line " + std::to_string(line_of(kTinyUrdf, "<joint name=\"wrist\"")) + ")");
+}
+
+// Every undeclared joint and every unknown name in one message, with the joint a typo was meant for.
+TEST(ModelErrors, AllUndeclaredAndUnknownJointsInOneError) {
+  const ScratchDir dir;
+  const std::string text = replaced(replaced(std::string(kTinyModel), "locked: {wrist: 0}\n", "locked: {wirst: 0}\n"),
+                                    "active: [shoulder]", "active: [sholder]");
+  const auto model = write_tiny_model(dir, text);
+  const InputError e = load_error(model);
+  expect_error_at(e, model, line_of(text, "active:"), "no joint 'sholder' in robot.urdf (did you mean 'shoulder'?)");
+  const std::string what = e.what();
+  EXPECT_NE(what.find("no joint 'wirst' in robot.urdf (did you mean 'wrist'?)"), std::string::npos) << what;
+  EXPECT_NE(what.find("'shoulder' (line " + std::to_string(line_of(kTinyUrdf, "<joint name=\"shoulder\"")) + "), 'wrist' (line"),
+            std::string::npos) << what;
+}
+
+// A vendor prefixes its joint names: the unprefixed name points at the real one; a name like
+// no joint gets no suggestion.
+TEST(ModelErrors, DidYouMeanFindsPrefixedNamesOnly) {
+  const ScratchDir dir;
+  const std::string urdf = replaced(std::string(kTinyUrdf), "<joint name=\"shoulder\"", "<joint name=\"acme_arm_shoulder\"");
+  const auto model = write_tiny_model(dir, kTinyModel, urdf);
+  expect_error_at(load_error(model), model, line_of(kTinyModel, "active:"), "no joint 'shoulder' in robot.urdf (did you mean 'acme_arm_shoulder'?)");
+  const std::string unrelated = replaced(std::string(kTinyModel), "active: [shoulder]", "active: [elbow_lift]");
+  const InputError e = load_error(write_tiny_model(dir, unrelated));
+  EXPECT_NE(std::string(e.what()).find("no joint 'elbow_lift' in robot.urdf;"), std::string::npos) << e.what();
+  EXPECT_EQ(std::string(e.what()).find("did you mean"), std::string::npos) << e.what();
+  EXPECT_NE(std::string(e.what()).find("(its joints: shoulder wrist)"), std::string::npos) << e.what();
+  // A letter is the tail of many names, a suggestion of none.
+  const InputError letter = load_error(write_tiny_model(dir, replaced(std::string(kTinyModel), "active: [shoulder]", "active: [r]")));
+  EXPECT_EQ(std::string(letter.what()).find("did you mean"), std::string::npos) << letter.what();
+}
+
+// A locked joint's body is built at its value: outside the URDF limits it is a pose the arm cannot take.
+TEST(ModelErrors, LockedValueOutsideTheJointLimits) {
+  const std::string swapped = "active: [wrist]\nlocked: {shoulder: 1.6}";
+  const std::string base = replaced(replaced(std::string(kTinyModel), "active: [shoulder]\n", ""), "locked: {wrist: 0}", swapped);
+  const ScratchDir dir;
+  const auto model = write_tiny_model(dir, base);
+  expect_error_at(load_error(model), model, line_of(base, "locked:"), "locked value 1.6 of joint 'shoulder' is outside its <limit> [-1.5, 1.5]");
+  EXPECT_NO_THROW(load_robot_model(write_tiny_model(dir, replaced(base, "shoulder: 1.6", "shoulder: 1.5"))));
+}
+
+// A warning: loaded with the warning at `file:line`, refused with the same message under strict.
+void expect_warning(std::string_view model_text, std::string_view urdf_text, const std::string& file_name, int line,
+                    std::string_view says) {
+  const ScratchDir dir;
+  const auto model = write_tiny_model(dir, model_text, urdf_text);
+  const RobotModel robot = load_robot_model(model);
+  ASSERT_EQ(robot.warnings.size(), 1u);
+  const std::string text = robot.warnings[0].text();
+  EXPECT_EQ(text.rfind((dir.path() / file_name).string() + ":" + std::to_string(line) + ":", 0), 0u) << text;
+  EXPECT_NE(text.find(says), std::string::npos) << text;
+  try {
+    load_robot_model(model, {.strict = true});
+    ADD_FAILURE() << "a strict load accepted: " << text;
+  } catch (const InputError& e) {
+    expect_error_at(e, dir.path() / file_name, line, says);
+    EXPECT_NE(std::string(e.what()).find("--strict"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ModelWarnings, TinyModelHasNone) {
+  const ScratchDir dir;
+  EXPECT_TRUE(load_robot_model(write_tiny_model(dir)).warnings.empty());
+}
+
+TEST(ModelWarnings, MovingLinksWithoutInertial) {
+  const std::string hand_inertial = R"(    <inertial>
+      <origin xyz="0.05 0 0" rpy="0 0 0"/>
+      <mass value="0.5"/>
+      <inertia ixx="0.001" ixy="0" ixz="0" iyy="0.001" iyz="0" izz="0.001"/>
+    </inertial>
+)";
+  const std::string urdf = replaced(std::string(kTinyUrdf), hand_inertial, "");
+  expect_warning(kTinyModel, urdf, "robot.urdf", line_of(urdf, "<link name=\"hand\">"),
+                 "moving links without <inertial>: 'hand' (line " + std::to_string(line_of(urdf, "<link name=\"hand\">")) + ")");
+}
+
+TEST(ModelWarnings, StiffnessOrDampingNotPositiveDefiniteAtRest) {
+  const std::string stiff = replaced(std::string(kTinyModel), "[\"2*k\", \"0\"]", "[\"-2*k\", \"0\"]");
+  expect_warning(stiff, kTinyUrdf, "model.yaml", line_of(stiff, "-2*k"), "K_s is not positive definite at the rest point");
+  const std::string damp = replaced(std::string(kTinyModel), "[\"10\", \"0\"]", "[\"0\", \"0\"]");
+  expect_warning(damp, kTinyUrdf, "model.yaml", line_of(damp, "damping:") + 1, "B_s is not positive definite at the rest point");
+}
+
+TEST(ModelErrors, BaseAndMountErrors) {
+  const std::string base = "base: {mass: 60, com: [0, 0, 0.1], inertia: {ixx: 2, iyy: 3, izz: 4}}\n";
+  // Without passive joints the base would be the fixed world (refused before `preload:` and
+  // `suspension:`, which need them too).
+  const std::string passive = "passive:\n  - {name: z, type: prismatic, axis: [0, 0, 1], range: [-0.1, 0.1]}\n"
+                              "  - {name: pitch, type: revolute, axis: [0, 1, 0], range: [-0.5, 0.5]}\n";
+  expect_model_error(passive, base, "base:", "`base:` needs passive coordinates");
+  expect_model_error("parameters:", "base: {mass: -1, com: [0, 0, 0], inertia: {ixx: 1, iyy: 1, izz: 1}}\nparameters:",
+                     "base:", "negative mass");
+  expect_model_error("parameters:", "base: {mass: 1, com: [0, 0, 0], inertia: {ixx: 1, iyy: 1, izz: 1, ixy: 5}}\nparameters:",
+                     "base:", "not positive semi-definite");
+  expect_model_error("parameters:", "mount: {xyz: [0, 0, 0.2], rpy: [0, 0]}\nparameters:", "mount:", "three");
+  expect_model_error("parameters:", "mount: {xyz: [0, 0, 0.2], ypr: [0, 0, 0]}\nparameters:", "mount:", "unknown key `ypr`");
 }
 
 TEST(ModelErrors, UnknownTopLevelKey) {

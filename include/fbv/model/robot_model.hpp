@@ -5,10 +5,12 @@
 
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "fbv/core/interval.hpp"
+#include "fbv/io/input_error.hpp"
 #include "fbv/model/expression.hpp"
 #include "fbv/model/payload.hpp"
 #include "fbv/model/rigid_body_model.hpp"
@@ -59,6 +61,25 @@ struct Suspension {
   }
 };
 
+// Something in a model the theorem can be stated for but that is probably not what the user
+// meant (a moving link without mass, a suspension that is no spring or damper at rest): reported
+// with its file and line, and refused only by a strict load.
+struct ModelWarning {
+  SourceLocation where;
+  std::string message;
+  std::string text() const { return InputError::format(where, message); }
+};
+
+struct ModelLoadOptions {
+  bool strict = false;  // the first warning is an InputError (`--strict`)
+};
+
+// Where the URDF root link sits on the base (`mount:`): its frame in the base frame.
+struct Mount {
+  Vector3<Interval> xyz, rpy;     // as written (enclosed decimals), for display
+  Placement<Interval> placement;  // rotation_from_rpy(rpy), xyz
+};
+
 struct RobotModel {
   std::string name;                     // the URDF robot name
   std::filesystem::path model_file;
@@ -72,6 +93,11 @@ struct RobotModel {
   std::vector<LockedJoint> locked;
   std::map<std::string, Interval> link_masses;  // after merging fixed/locked links, by URDF link
   std::optional<Payload> payload;               // included in `rigid` and total_mass
+  // The vehicle body of `base:`, in the base frame (whose origin is the passive joints' pivot;
+  // with no `base:`, the URDF root link's frame is that frame): included in `rigid` and
+  // total_mass. `mount:` places the URDF root link on it (absent: at the base frame).
+  std::optional<Inertia<Interval>> base;
+  std::optional<Mount> mount;
   Interval total_mass;
 
   // Coordinates whose constant weight term the spring preload cancels (docs/method.md, "Preload"):
@@ -82,14 +108,19 @@ struct RobotModel {
 
   Suspension suspension;
   std::map<std::string, Interval> parameters;
+  std::vector<ModelWarning> warnings;  // in the order the loader found them
 
   int nq() const { return n_passive + n_active; }
   std::vector<Interval> domain() const;
   int coordinate_index(const std::string& name) const;  // -1 if unknown
 };
 
-// Reads a model file. Throws InputError (file, line, what to do) on any problem with the input.
-RobotModel load_robot_model(const std::filesystem::path& model_file);
+// Reads a model file. Throws InputError (file, line, what to do) on any problem with the input,
+// and on the first warning when options.strict. Errors besides the URDF's own: unknown or
+// undeclared joints (all of them in one message, with "did you mean" for close names), a locked
+// value outside its joint's limits. Warnings (RobotModel::warnings): moving links without
+// <inertial>; K_s or B_s not positive definite at the rest point x_p = 0.
+RobotModel load_robot_model(const std::filesystem::path& model_file, const ModelLoadOptions& options = {});
 
 // The robot carrying `payload` instead of its own (same link and placement; e.g. a smaller mass
 // range, or one admissible payload as a point range).
