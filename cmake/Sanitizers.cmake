@@ -1,6 +1,7 @@
-# FBV_SANITIZE: AddressSanitizer and UndefinedBehaviorSanitizer on every target (the CI job of
-# scripts/sanitize.sh, with GCC); any undefined behaviour aborts the test that meets it.
-# FBV_FUZZ: the same with clang, and libFuzzer's coverage instrumentation for tests/fuzz.
+# FBV_SANITIZE: AddressSanitizer and UndefinedBehaviorSanitizer on every target (GCC or clang);
+# any undefined behaviour aborts the test that meets it.
+# FBV_FUZZ: the same with clang, and libFuzzer's coverage instrumentation for tests/fuzz (the CI
+# job of scripts/sanitize.sh: one build runs the input-facing tests and the fuzzers).
 # Neither changes the floating-point flags: the sanitizers leave the rounding mode alone, and
 # the interval code checks it on every operation.
 if(FBV_FUZZ)

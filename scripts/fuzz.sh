@@ -1,42 +1,49 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer harnesses of tests/fuzz with clang, ASan and UBSan (build-fuzz/) and runs
 # each for SECONDS (default 60), one after the other. A harness's corpus is the seeds
-# (build-fuzz/fuzz-seeds/NAME: models/ files, copied at configure time), the committed
-# tests/fuzz/seeds/NAME, and what earlier runs found (build-fuzz/fuzz-corpus/NAME, where new
+# (BUILD/fuzz-seeds/NAME: models/ files, copied at configure time), the committed
+# tests/fuzz/seeds/NAME, and what earlier runs found (BUILD/fuzz-corpus/NAME, where new
 # inputs go). A crash, a sanitizer report, an input slower than 10 s or an exception other than
-# fbv::InputError stops that harness, writes the input to build-fuzz/fuzz-crashes/ and fails
+# fbv::InputError stops that harness, writes the input to BUILD/fuzz-crashes/ and fails
 # the script; the other harnesses still run. Usage: scripts/fuzz.sh [SECONDS] [NAME...]
+# Environment: BUILD_DIR, a build directory already configured with FBV_FUZZ (the sanitizer
+# job's build-asan/); unset, build-fuzz/ is configured here.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
 shift || true
-cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 -DFBV_FUZZ=ON \
-  -DFBV_BUILD_TESTS=OFF -DFBV_BUILD_BENCHMARKS=OFF >/dev/null
-cmake --build build-fuzz -j"$(nproc)" --target fuzzers
+if [ -z "${BUILD_DIR:-}" ]; then
+  BUILD_DIR=build-fuzz
+  cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 -DFBV_FUZZ=ON \
+    -DFBV_BUILD_TESTS=OFF -DFBV_BUILD_BENCHMARKS=OFF >/dev/null
+fi
+cmake --build "$BUILD_DIR" -j"$(nproc)" --target fuzzers
 names=("$@")
 if [ ${#names[@]} -eq 0 ]; then
-  for binary in build-fuzz/tests/fuzz/fuzz_*; do names+=("${binary##*/fuzz_}"); done
+  for binary in "$BUILD_DIR"/tests/fuzz/fuzz_*; do
+    case "$binary" in *_replay) ;; *) names+=("${binary##*/fuzz_}") ;; esac
+  done
 fi
-mkdir -p build-fuzz/fuzz-crashes
+mkdir -p "$BUILD_DIR"/fuzz-crashes
 failed=()
 for name in "${names[@]}"; do
-  mkdir -p "build-fuzz/fuzz-corpus/$name"
+  mkdir -p "$BUILD_DIR/fuzz-corpus/$name"
   dictionary=()
   if [ -f "tests/fuzz/$name.dict" ]; then dictionary=(-dict="tests/fuzz/$name.dict"); fi
   echo "== fuzz_$name for ${seconds} s"
-  if build-fuzz/tests/fuzz/fuzz_"$name" "build-fuzz/fuzz-corpus/$name" "build-fuzz/fuzz-seeds/$name" \
+  if "$BUILD_DIR"/tests/fuzz/fuzz_"$name" "$BUILD_DIR/fuzz-corpus/$name" "$BUILD_DIR/fuzz-seeds/$name" \
        "tests/fuzz/seeds/$name" "${dictionary[@]}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 \
-       -artifact_prefix="build-fuzz/fuzz-crashes/$name-" -print_final_stats=1 >"build-fuzz/fuzz-$name.log" 2>&1; then
+       -artifact_prefix="$BUILD_DIR/fuzz-crashes/$name-" -print_final_stats=1 >"$BUILD_DIR/fuzz-$name.log" 2>&1; then
     status=ok
   else
     status=FAILED
     failed+=("$name")
   fi
-  executions=$(sed -n 's/^stat::number_of_executed_units: *//p' "build-fuzz/fuzz-$name.log")
-  echo "fuzz_$name: $status, ${executions:-?} executions, $(ls "build-fuzz/fuzz-corpus/$name" | wc -l) corpus files" \
-       "(log: build-fuzz/fuzz-$name.log)"
+  executions=$(sed -n 's/^stat::number_of_executed_units: *//p' "$BUILD_DIR/fuzz-$name.log")
+  echo "fuzz_$name: $status, ${executions:-?} executions, $(ls "$BUILD_DIR/fuzz-corpus/$name" | wc -l) corpus files" \
+       "(log: $BUILD_DIR/fuzz-$name.log)"
 done
 if [ ${#failed[@]} -gt 0 ]; then
-  echo "fuzz.sh: ${failed[*]} failed; the inputs are in build-fuzz/fuzz-crashes/" >&2
+  echo "fuzz.sh: ${failed[*]} failed; the inputs are in $BUILD_DIR/fuzz-crashes/" >&2
   exit 1
 fi

@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
-# The sanitizer job (.ci/run runs it after the Release suite): GCC with AddressSanitizer and
-# UndefinedBehaviorSanitizer (FBV_SANITIZE, build-asan/, the Release FP flags) on the code that
-# reads input: the model tests, the gains tests, the CLI's bad-input tests, every fuzz corpus
-# replayed through the harnesses, and the corpora through the CLI. The suites that are not about
+# The sanitizer job (.ci/run runs it after the Release suite): clang with AddressSanitizer and
+# UndefinedBehaviorSanitizer (FBV_FUZZ, which implies FBV_SANITIZE; build-asan/, the Release FP
+# flags) on the code that reads input: the model tests, the gains tests, the CLI's bad-input
+# tests, every fuzz corpus replayed through the harnesses, and the corpora through the CLI. Then
+# each libFuzzer harness runs for FUZZ_SECONDS (default 60; 0 skips) from the same build
+# (scripts/fuzz.sh): a crash, a sanitizer report or an exception other than fbv::InputError
+# fails the job. The suites that are not about
 # input (dynamics, constants, simulation, ...) are not built, nor the checker's: replaying a
 # certificate re-evaluates every box of its covers, 500 s a test under ASan.
 set -euo pipefail
@@ -10,10 +13,10 @@ cd "$(dirname "$0")/.."
 # -O1 -g1: what ASan's reports need (inlining kept in check, line numbers), in about a third
 # less compile time than -O2 -g (the same quarter of the build took 4.5 min instead of 6.5); the
 # FP flags come from the project as in every build.
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="-O1 -g1" -DFBV_SANITIZE=ON \
-  -DFBV_BUILD_BENCHMARKS=OFF >/dev/null
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_CXX_FLAGS="-O1 -g1" \
+  -DFBV_FUZZ=ON -DFBV_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build build-asan -j"$(nproc)" --target fbverify model_tests certify_tests cli_tests \
-  fuzz_model_replay fuzz_urdf_replay fuzz_gains_replay fuzz_certificate_replay
+  fuzz_model_replay fuzz_urdf_replay fuzz_gains_replay fuzz_certificate_replay fuzzers
 tests=(
   'Expression|ModelErrors|PayloadErrors|PayloadModel|PayloadRover|LinkOverride|RoverModel|PlanarClosedForm|MujocoOracle'  # tests/model
   'FbverifyGains|Ros1Gains|Ros2Gains|RosGains'                                           # tests/certify/gains_test
@@ -23,3 +26,6 @@ tests=(
 regex=$(IFS='|'; echo "${tests[*]}")
 # -fno-sanitize-recover=undefined and ASan's defaults make the first report fail its test.
 UBSAN_OPTIONS=print_stacktrace=1 ctest --test-dir build-asan -R "$regex" --output-on-failure -j"$(nproc)" --timeout 1800
+if [ "${FUZZ_SECONDS:-60}" != 0 ]; then
+  BUILD_DIR=build-asan bash scripts/fuzz.sh "${FUZZ_SECONDS:-60}"
+fi
