@@ -67,7 +67,8 @@ std::string lowercase(std::string_view s) {
   return r;
 }
 
-// Levenshtein distance, for "did you mean" hints.
+}  // namespace
+
 std::size_t edit_distance(std::string_view a, std::string_view b) {
   std::vector<std::size_t> row(b.size() + 1);
   for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
@@ -82,6 +83,8 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
   }
   return row[b.size()];
 }
+
+namespace {
 
 enum class Tok : std::uint8_t {
   kNumber,

@@ -39,22 +39,6 @@ JointType joint_type_of(UrdfJoint::Kind k) {
   return k == UrdfJoint::Kind::kPrismatic ? JointType::kPrismatic : JointType::kRevolute;
 }
 
-// Levenshtein distance, for "did you mean": joint names are short, so the quadratic table is cheap.
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
-
 // The candidate a mistyped `name` most likely meant: a few edits away, or the full name of which
 // `name` is the tail (`joint_1` for `j2n6s300_joint_1`, as vendors prefix their joints).
 std::optional<std::string> closest_name(const std::string& name, const std::vector<std::string>& candidates) {

@@ -40,6 +40,9 @@
 
 namespace fbv {
 
+// Levenshtein distance, for "did you mean" hints (expression names, joint names).
+std::size_t edit_distance(std::string_view a, std::string_view b);
+
 class Expression {
  public:
   // `variables` are the names evaluate() receives, in that order; `parameters` are named
