@@ -143,7 +143,7 @@ the target; heights are left out, as in the paper's figure).
   `fbverify simulate GAINS --integral-start pid` starts the PID integral (6) at zero instead,
   as a ROS controller does after a new set point.
 - Read the settling column with the "not settled" one: it averages only the responses that
-  settled within the run, and the not-tuned gains leave many unsettled. The RMS error over a
+  settled within the run; that column counts the others. The RMS error over a
   fixed horizon favours a fast, overshooting response over a slow, monotone one, which is why
   it does not separate the two cases here the way it does in the paper.
 - No torque limits, joint limits, contacts or sensor noise are modelled: the theorem has none.
