@@ -207,6 +207,11 @@ Result maximize(const Objective& f, const Box& domain, const Options& options) {
     result.boxes = 1;
   }
 
+  auto note_milestones = [&](double gap) {
+    for (const double m : kMilestoneGaps)
+      if (gap <= m && (result.milestones.empty() || result.milestones.back().gap > m))
+        result.milestones.push_back({m, elapsed(), result.boxes});
+  };
   double closed_upper = -kInf;
   result.status = Status::kGapReached;
   std::vector<OpenBox> batch;
@@ -216,6 +221,7 @@ Result maximize(const Objective& f, const Box& domain, const Options& options) {
     const double upper = std::max(open.top().upper, closed_upper);
     const double gap = relative_gap(lower, upper);
     progress.update(result.boxes, gap);
+    note_milestones(gap);
     if (gap <= options.relative_gap || upper - lower <= options.absolute_gap) break;
     if (result.boxes >= options.max_boxes ||
         (options.time_limit_seconds > 0 && elapsed() > options.time_limit_seconds)) {
@@ -271,6 +277,7 @@ Result maximize(const Objective& f, const Box& domain, const Options& options) {
     open.pop();
   }
   progress.update(result.boxes, relative_gap(lower, upper), true);
+  note_milestones(relative_gap(lower, upper));
   result.lower = lower;
   result.upper = upper;
   result.witness = witness;

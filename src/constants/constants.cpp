@@ -85,6 +85,7 @@ CertifiedConstant from_result(const std::string& name, Sense sense, const bnb::R
   c.status = r.status;
   c.boxes = r.boxes;
   c.seconds = r.seconds;
+  c.milestones = r.milestones;
   c.cover_coordinates = coordinates;
   c.cover = r.cover;
   return c;

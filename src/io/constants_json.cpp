@@ -16,6 +16,8 @@ nlohmann::json constants_to_json(const ConstantsReport& report) {
     e["status"] = c.valid ? bnb::to_string(c.status) : "not_proven";
     e["boxes"] = c.boxes;
     e["seconds"] = c.seconds;
+    e["gap_reached"] = nlohmann::json::array();
+    for (const auto& m : c.milestones) e["gap_reached"].push_back({{"gap", m.gap}, {"seconds", m.seconds}, {"boxes", m.boxes}});
     if (!c.note.empty()) e["note"] = c.note;
   }
   return j;

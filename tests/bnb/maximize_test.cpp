@@ -90,6 +90,28 @@ TEST(BranchAndBound, BudgetExhaustedStillEncloses) {
   EXPECT_GT(relative_gap(r.lower, r.upper), 1e-12);
 }
 
+// Every milestone is a gap that was proven on the way: coarsest first, at non-decreasing times
+// and box counts, and none finer than the gap the search ended with.
+TEST(BranchAndBound, MilestonesAreTheCoarserGapsReachedOnTheWay) {
+  auto obj = make_objective(kWaves, 2);
+  Options o;
+  o.relative_gap = 1e-4;
+  const Result r = maximize(obj, box2(-7, 7, -7, 7), o);
+  ASSERT_EQ(r.status, Status::kGapReached);
+  ASSERT_EQ(r.milestones.size(), std::size(kMilestoneGaps));
+  for (std::size_t i = 0; i < r.milestones.size(); ++i) {
+    EXPECT_EQ(r.milestones[i].gap, kMilestoneGaps[i]);
+    EXPECT_LE(r.milestones[i].boxes, r.boxes);
+    EXPECT_LE(r.milestones[i].seconds, r.seconds);
+    if (i > 0) EXPECT_GE(r.milestones[i].boxes, r.milestones[i - 1].boxes);
+  }
+  o.relative_gap = 1e-12;
+  o.max_boxes = 50;
+  const Result cut = maximize(obj, box2(-7, 7, -7, 7), o);
+  for (const GapMilestone& m : cut.milestones) EXPECT_GE(m.gap, relative_gap(cut.lower, cut.upper));
+  EXPECT_LT(cut.milestones.size(), std::size(kMilestoneGaps));
+}
+
 TEST(BranchAndBound, OneAndTwoThreadsAgree) {
   auto obj = make_objective(kWaves, 2);
   Options o;

@@ -67,6 +67,15 @@ struct Cover {
 };
 
 enum class Status { kGapReached, kBudgetExhausted };
+
+// When the search first proved a relative gap of at most `gap` (benchmarks/results/tightness.md
+// reads these: one run gives the time to every coarser gap on the way to the target).
+struct GapMilestone {
+  double gap;
+  double seconds;
+  std::size_t boxes;
+};
+inline constexpr double kMilestoneGaps[] = {1e-1, 1e-2, 1e-3};
 const char* to_string(Status s);
 
 struct Options {
@@ -88,6 +97,7 @@ struct Result {
   Status status = Status::kGapReached;
   std::size_t boxes = 0;          // boxes evaluated
   double seconds = 0;
+  std::vector<GapMilestone> milestones;  // the kMilestoneGaps reached, coarsest first
   Cover cover;
 };
 

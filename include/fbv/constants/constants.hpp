@@ -33,6 +33,7 @@ struct CertifiedConstant {
   bnb::Status status = bnb::Status::kGapReached;
   std::size_t boxes = 0;
   double seconds = 0;
+  std::vector<bnb::GapMilestone> milestones;
   std::vector<std::string> cover_coordinates;  // the cover's dimensions, in order
   bnb::Cover cover;
   std::string note;  // e.g. how the domain was restricted, or an analytic shortcut

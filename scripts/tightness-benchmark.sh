@@ -1,0 +1,229 @@
+#!/usr/bin/env bash
+# Writes benchmarks/results/tightness.md: issue 14's tightness targets, measured. Each constant
+# is searched once, at the finest gap its target or the table needs, for the target's time limit
+# and with all threads; the gaps are monotone in time, so "within the limit" is read off the
+# enclosure at the end, and the times to the 1e-2 and 1e-3 gaps off `gap_reached`
+# (docs/cli.md). With BASELINE_DIR, the same runs on that build's fbverify (e.g. the previous
+# main's) follow each one, in the same run and under the same load.
+# Environment:
+#   BUILD_DIR       [build]   the build measured
+#   BASELINE_DIR    [none]    a build to measure beside it
+#   ARM_TIME_LIMIT  [120]     the arm's limit per constant, seconds (the target's is 120)
+#   THREAD_BOXES    [20000]   the box budget of the thread-scaling runs
+#   TIME_SCALE      [1]       multiplies the rover's and planar limits (a quick look; the document
+#                             says so, and its "met" then means met within the scaled limit)
+#   OUT             [benchmarks/results/tightness.md]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BUILD_DIR=${BUILD_DIR:-build}
+BASELINE_DIR=${BASELINE_DIR:-}
+ARM_TIME_LIMIT=${ARM_TIME_LIMIT:-120}
+THREAD_BOXES=${THREAD_BOXES:-20000}
+TIME_SCALE=${TIME_SCALE:-1}
+OUT=${OUT:-benchmarks/results/tightness.md}
+# fbverify, its warnings kept out of the way (shown if it fails).
+fbv() {  # BUILD ARGS...
+  local b=$1
+  shift
+  if ! "$b/fbverify" "$@" 2>"$tmp/stderr"; then
+    cat "$tmp/stderr" >&2
+    echo "tightness-benchmark.sh: $b/fbverify $* failed" >&2
+    exit 1
+  fi
+}
+scaled() { awk -v s="$1" -v k="$TIME_SCALE" 'BEGIN { print s * k }'; }
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+builds=("$BUILD_DIR")
+[ -n "$BASELINE_DIR" ] && builds+=("$BASELINE_DIR")
+load_before=$(cut -d' ' -f1-3 /proc/loadavg)
+
+# One row's figures from a `constants --json` entry: the ratio of the enclosure's ends (upper /
+# lower for a supremum, lower / upper for an infimum: the target's form), the gap, the times to
+# 1e-2 and 1e-3 (or "-"), the seconds spent.
+figures() {  # JSON CONSTANT
+  jq -r --arg c "$2" "$jq_defs"'.constants[$c] as $e
+    | def at($g): ([($e.gap_reached // [])[] | select(.gap == $g) | .seconds][0] // null);
+      def s: if . == null then "-" else (. * 10 | round / 10 | tostring) + " s" end;
+    [(if $e.sense == "supremum" then ratio($e.upper; $e.lower) else ratio($e.lower; $e.upper) end),
+     (gap($e) | . * 1000 | round / 1000), (at(0.01) | s), (at(0.001) | s), ($e.seconds * 10 | round / 10),
+     ($e.lower | tostring), ($e.upper | tostring)] | @tsv' "$1"
+}
+# The relative gap as the search defines it (0 when both ends are 0), and a ratio of ends.
+jq_defs='def gap($e): ([($e.upper | fabs), ($e.lower | fabs)] | max) as $m
+    | if $m == 0 then 0 else ($e.upper - $e.lower) / $m end;
+  def ratio($a; $b): if $a == $b then 1 elif $b == 0 then "inf" else $a / $b * 10000 | round / 10000 end; '
+
+rows=()
+met_list=()
+missed_list=()
+# case LABEL MODEL CONSTANT RUN_GAP LIMIT TARGET_RATIO TARGET_TEXT: TARGET_RATIO bounds
+# upper/lower (supremum) from above, lower/upper (infimum) from below.
+case_row() {
+  local label=$1 model=$2 constant=$3 gap=$4 limit target=$6 text=$7 i=0 cells="" verdict=""
+  limit=$(scaled "$5")
+  for b in "${builds[@]}"; do
+    fbv "$b" constants "$model" --only "$constant" --gap "$gap" --time-limit "$limit" --json --quiet \
+      >"$tmp/$i.json"
+    IFS=$'\t' read -r ratio rgap t2 t3 secs lo hi < <(figures "$tmp/$i.json" "$constant")
+    lo=$(printf '%.6g' "$lo") hi=$(printf '%.6g' "$hi")
+    if [ "$i" = 0 ]; then
+      verdict=$(awk -v r="$ratio" -v t="$target" 'BEGIN { print ((t >= 1 && r <= t) || (t < 1 && r >= t)) ? "met" : "not met" }')
+      cells="[$lo, $hi] | $ratio | $rgap | $t2 | $t3 | **$verdict**"
+    else
+      cells="$cells | $ratio | $t2 | $t3"
+    fi
+    i=$((i + 1))
+  done
+  rows+=("| $label | $constant | $text in ≤ $limit s | $cells |")
+  if [ "$verdict" = met ]; then met_list+=("$label $constant"); else missed_list+=("$label $constant"); fi
+}
+
+rover=models/rover/model.yaml
+case_row rover "$rover" k_g 1e-3 60 1.01 "≤ 1.01×"
+case_row rover "$rover" lambda_max_H 1e-4 10 1.001 "≤ 1.001×"
+case_row rover "$rover" k_x 1e-3 60 1.002 "≤ 1.002×"
+case_row rover "$rover" k_K 1e-3 60 1.05 "≤ 1.05×"
+case_row rover "$rover" lambda_min_H 1e-3 60 0.5 "≥ 0.5×"
+case_row rover "$rover" k_C 1e-3 120 1.10 "≤ 1.10×"
+
+# The planar model: every constant to 1e-3 within 10 s in total, lambda_min_H to 1e-2 within 5 s.
+planar=models/planar/model-pitch-1.4.yaml
+planar_cells=""
+planar_verdict=""
+i=0
+for b in "${builds[@]}"; do
+  fbv "$b" constants "$planar" --gap 1e-3 --time-limit "$(scaled 10)" --json --quiet >"$tmp/planar$i.json"
+  read -r total reached worst lmin2 < <(jq -r "$jq_defs"'[.constants[] | .seconds] as $s
+    | [([$s[]] | add * 100 | round / 100),
+       ([.constants[] | select(.status == "gap_reached")] | length | tostring) + "/" + (.constants | length | tostring),
+       ([.constants[] | gap(.)] | max | . * 10000 | round / 10000),
+       ([(.constants.lambda_min_H.gap_reached // [])[] | select(.gap == 0.01) | .seconds][0] // "-")] | @tsv' "$tmp/planar$i.json")
+  if [ "$i" = 0 ]; then
+    planar_verdict=$(awk -v t="$total" -v w="$worst" -v l="$lmin2" 'BEGIN { print (t <= 10 && w <= 1e-3 && l != "-" && l <= 5) ? "met" : "not met" }')
+    planar_cells="$total s, $reached at 1e-3, worst gap $worst; lambda_min_H 1e-2 at $lmin2 s | **$planar_verdict**"
+  else
+    planar_cells="$planar_cells | $total s, $reached, worst $worst; lambda_min_H 1e-2 at $lmin2 s"
+  fi
+  i=$((i + 1))
+done
+if [ "$planar_verdict" = met ]; then met_list+=("planar"); else missed_list+=("planar"); fi
+
+# The arm: the shipped Kinova Jaco 2 on the rover (6 active joints, 9 coordinates), every
+# constant that (45)-(50) use, to 1e-2.
+arm=models/jaco-on-rover/model.yaml
+arm_rows=()
+for constant in lambda_max_H k_g k_K k_x min_lambda_min_K_s min_lambda_min_B_s max_skew_K_s max_skew_B_s; do
+  cells=""
+  i=0
+  for b in "${builds[@]}"; do
+    fbv "$b" constants "$arm" --only "$constant" --gap 1e-2 --time-limit "$ARM_TIME_LIMIT" --json --quiet >"$tmp/arm$i.json"
+    IFS=$'\t' read -r ratio rgap t2 t3 secs lo hi < <(figures "$tmp/arm$i.json" "$constant")
+    lo=$(printf '%.6g' "$lo") hi=$(printf '%.6g' "$hi")
+    if [ "$i" = 0 ]; then
+      verdict=$([ "$t2" != - ] && echo met || echo "not met")
+      cells="[$lo, $hi] | $rgap | $t2 | **$verdict**"
+      if [ "$verdict" = met ]; then met_list+=("arm $constant"); else missed_list+=("arm $constant"); fi
+    else
+      cells="$cells | $rgap | $t2"
+    fi
+    i=$((i + 1))
+  done
+  arm_rows+=("| $constant | $cells |")
+done
+
+# Threads: boxes per second on the rover's k_g, one box budget, 1 thread and 2.
+thread_cells=""
+i=0
+for b in "${builds[@]}"; do
+  for t in 1 2; do
+    fbv "$b" constants "$rover" --only k_g --time-limit 0 --max-boxes "$THREAD_BOXES" --threads "$t" --json --quiet \
+      >"$tmp/threads$t.json"
+  done
+  read -r rate1 rate2 ratio < <(jq -rs '[.[] | .constants.k_g | .boxes / .seconds] | [(.[0] | round), (.[1] | round), (.[1] / .[0] * 100 | round / 100)] | @tsv' \
+    "$tmp/threads1.json" "$tmp/threads2.json")
+  if [ "$i" = 0 ]; then
+    thread_verdict=$(awk -v r="$ratio" 'BEGIN { print (r >= 1.8) ? "met" : "not met" }')
+    thread_cells="$rate1 | $rate2 | $ratio | **$thread_verdict**"
+    if [ "$thread_verdict" = met ]; then met_list+=("threads"); else missed_list+=("threads"); fi
+  else
+    thread_cells="$thread_cells | $ratio"
+  fi
+  i=$((i + 1))
+done
+load_after=$(cut -d' ' -f1-3 /proc/loadavg)
+
+baseline_head=""
+baseline_sep=""
+arm_head=""
+arm_sep=""
+planar_head=""
+planar_sep=""
+thread_head=""
+thread_sep=""
+if [ -n "$BASELINE_DIR" ]; then
+  baseline_head=" baseline ratio | baseline 1e-2 | baseline 1e-3 |"
+  baseline_sep="---:|---:|---:|"
+  arm_head=" baseline gap | baseline 1e-2 |"
+  arm_sep="---:|---:|"
+  planar_head=" baseline |"
+  planar_sep="---|"
+  thread_head=" baseline speed-up |"
+  thread_sep="---:|"
+fi
+scale_note=""
+[ "$TIME_SCALE" != 1 ] && scale_note=" **The rover's and planar limits are scaled by $TIME_SCALE in this run.**"
+join() { local IFS=';'; echo "$*" | sed 's/;/, /g'; }
+{
+  cat <<EOF
+# Tightness (issue 14's targets)
+
+Generated by \`scripts/tightness-benchmark.sh\`; do not edit. Machine: $(nproc) cores, load average
+$load_before before the run and $load_after after it. All threads, wall time. Each constant is
+searched once for its target's time limit; "ratio" is upper / lower for a supremum and lower /
+upper for an infimum (the form of the target), "1e-2" and "1e-3" the time the search first proved
+that relative gap ("-": not within the limit).$scale_note ${BASELINE_DIR:+The baseline columns are \`$BASELINE_DIR/fbverify\`, measured in the same run.}
+
+**Met:** $(join "${met_list[@]:-none}").
+**Not met:** $(join "${missed_list[@]:-none}").
+
+## Rover, \`$rover\` (±0.5 rad passive domain)
+
+| model | constant | target | enclosure | ratio | gap | 1e-2 | 1e-3 | met? |$baseline_head
+|---|---|---|---|---:|---:|---:|---:|---|$baseline_sep
+EOF
+  printf '%s\n' "${rows[@]}"
+  cat <<EOF
+
+## Planar, \`$planar\`
+
+Target: every constant to a 1e-3 gap in ≤ 10 s in total, lambda_min_H to 1e-2 in ≤ 5 s (10 s per
+constant allowed here, so a miss shows by how much).
+
+| figures | met? |$planar_head
+|---|---|$planar_sep
+| $planar_cells |
+
+## Arm, \`$arm\` (Kinova Jaco 2, 6 active joints on the rover, 9 coordinates)
+
+Target: every constant that (45)–(50) use to a 1e-2 gap in ≤ 120 s each; this run's limit is
+$ARM_TIME_LIMIT s per constant. No 7-joint model ships (the Jaco 2 has 6 joints), so the 7-joint
+target is not measured here.
+
+| constant | enclosure | gap | 1e-2 | met? |$arm_head
+|---|---|---:|---:|---|$arm_sep
+EOF
+  printf '%s\n' "${arm_rows[@]}"
+  cat <<EOF
+
+## Threads, the rover's k_g
+
+The same $THREAD_BOXES boxes (a box budget: the same search) with 1 and with 2 threads; target:
+boxes per second with 2 threads ≥ 1.8 × with 1.
+
+| boxes/s, 1 thread | boxes/s, 2 threads | speed-up | met? |$thread_head
+|---:|---:|---:|---|$thread_sep
+| $thread_cells |
+EOF
+} >"$OUT"
+echo "tightness-benchmark.sh: wrote $OUT"
