@@ -97,6 +97,42 @@ ConditionConstants condition_constants(const ConstantsReport& report) {
   return c;
 }
 
+namespace {
+
+// (48)'s advice follows from where the stiffness K = min lambda_min(K_s) runs out. Below k_g,
+// no alpha and no passive domain help: the arm's gravity gradient alone outweighs the
+// suspension. Below alpha^2 lambda_max_H + k_g, no passive domain helps at this alpha: alpha
+// must come down first. Above it, the coupling k_K k_x of the passive domain takes the rest.
+std::string advice_for_48(const ConditionConstants& c, const Interval& alpha, const Interval& k) {
+  const Interval& lam = c.lambda_max_H;
+  if (c.K_min.upper() <= c.k_g.lower())
+    return fmt::format("the suspension is too soft for this arm's gravity gradient: min lambda_min(K_s) <= {:.6g} <= k_g "
+                       "(>= {:.6g}), so (48) fails for every alpha and every passive domain; only a stiffer suspension "
+                       "or a smaller k_g (a lighter arm, narrower joint ranges) can change that",
+                       c.K_min.upper(), c.k_g.lower());
+  const Interval room = c.K_min - k;
+  const std::string lower_alpha =
+      room.lower() > 0.0 ? fmt::format("lower alpha below {:.6g} (sqrt((min lambda_min(K_s) - k_g - k_K k_x) / lambda_max_H))",
+                                       sqrt(room / lam).lower())
+                         : "";
+  const Interval need = sqr(alpha) * lam + c.k_g;
+  if (c.K_min.upper() <= need.lower())
+    return fmt::format("at alpha = {:.6g}, (48) fails whatever the passive domain: min lambda_min(K_s) <= {:.6g} <= "
+                       "{:.6g} = alpha^2 lambda_max_H + k_g; {}",
+                       alpha.upper(), c.K_min.upper(), need.lower(),
+                       lower_alpha.empty() ? fmt::format("alpha must fall below {:.6g} (sqrt((min lambda_min(K_s) - k_g) / "
+                                                         "lambda_max_H)) and the passive domain shrink",
+                                                         sqrt((c.K_min - c.k_g) / lam).lower())
+                                           : lower_alpha);
+  if (c.K_min.lower() > need.upper())
+    return fmt::format("the passive domain's coupling k_K k_x (>= {:.6g}) takes the stiffness left at this alpha (<= {:.6g}): "
+                       "shrink the passive domain (a smaller k_x, and with it k_K){}",
+                       (c.k_K * c.k_x).lower(), (c.K_min - need).upper(), lower_alpha.empty() ? "" : ", or " + lower_alpha);
+  return "a property of the suspension and alpha: lower alpha, or shrink the passive domain (smaller k_K, k_x)";
+}
+
+}  // namespace
+
 AlphaRange alpha_range(const ConditionConstants& c) {
   RoundingScope rounding;
   AlphaRange r;
@@ -154,7 +190,7 @@ std::vector<ConditionResult> evaluate_conditions(const ConditionConstants& c, co
   const std::vector<std::string> suspension_uses = {"min_lambda_min_K_s", "lambda_max_H", "k_g", "k_K", "k_x"};
   ConditionResult c48 = make("48", "min_{||x_p||<=k_x} lambda_min(K_s) > alpha^2 lambda_max(H) + k_g + k_K k_x", c.K_min,
                              sqr(alpha) * lam + k, suspension_uses);
-  c48.advice = "a property of the suspension and alpha: lower alpha, or shrink the passive domain (smaller k_K, k_x)";
+  c48.advice = advice_for_48(c, alpha, k);
   out.push_back(c48);
 
   const Interval d = positive_part(c.K_min - k);

@@ -76,6 +76,58 @@ TEST(Conditions, AlphaRangeIsEmptyWhenTheSuspensionIsTooSoft) {
   EXPECT_EQ(verdict_of(rs), Verdict::kNotCertified);
 }
 
+// (48)'s advice, one test per branch. Point constants: lambda_max_H = 26, k_g = 13,
+// k_K k_x = 17.5. Whatever the branch, a violated (48) never asks for a larger budget or wider
+// ranges: neither can help a condition that is violated for sure.
+std::string advice_48(double k_min, double alpha) {
+  ConditionConstants c = point_constants();
+  c.K_min = Interval(k_min);
+  const auto rs = evaluate_conditions(c, scalar_gains(400, 1, 100), Interval(alpha));
+  EXPECT_EQ(find(rs, "48").truth, Truth::kViolated);
+  EXPECT_EQ(verdict_of(rs), Verdict::kNotCertified);
+  const std::string advice = find(rs, "48").advice;
+  EXPECT_EQ(advice.find("budget"), std::string::npos) << advice;
+  EXPECT_EQ(advice.find("widen"), std::string::npos) << advice;
+  return advice;
+}
+
+TEST(Conditions, Advice48BelowTheGravityGradientBlamesTheSuspensionWhateverAlphaAndDomain) {
+  const std::string a = advice_48(12, 0.5);  // K = 12 <= k_g = 13
+  EXPECT_NE(a.find("too soft for this arm's gravity gradient"), std::string::npos) << a;
+  EXPECT_NE(a.find("every alpha and every passive domain"), std::string::npos) << a;
+  EXPECT_EQ(a.find("lower alpha"), std::string::npos) << a;
+}
+
+TEST(Conditions, Advice48BelowAlphaTermAndGravityGradientAsksForASmallerAlphaFirst) {
+  // alpha = 2: alpha^2 lambda + k_g = 117 >= K = 110; K - k_g - k_K k_x = 79.5 > 0.
+  const std::string a = advice_48(110, 2);
+  EXPECT_NE(a.find("fails whatever the passive domain"), std::string::npos) << a;
+  EXPECT_NE(a.find("lower alpha below 1.7486"), std::string::npos) << a;  // sqrt(79.5 / 26)
+  // K = 25 at alpha = 0.7: 25.74 >= 25, and K - k_g - k_K k_x < 0: both must change.
+  const std::string both = advice_48(25, 0.7);
+  EXPECT_NE(both.find("alpha must fall below 0.67936"), std::string::npos) << both;  // sqrt(12 / 26)
+  EXPECT_NE(both.find("the passive domain shrink"), std::string::npos) << both;
+}
+
+TEST(Conditions, Advice48AboveAlphaTermAndGravityGradientBlamesThePassiveDomainsCoupling) {
+  // alpha = 0.5: alpha^2 lambda + k_g = 19.5 < K = 25 < 19.5 + 17.5; K - k_g - k_K k_x < 0.
+  const std::string a = advice_48(25, 0.5);
+  EXPECT_NE(a.find("coupling k_K k_x (>= 17.5) takes the stiffness left at this alpha (<= 5.5)"), std::string::npos) << a;
+  EXPECT_NE(a.find("shrink the passive domain"), std::string::npos) << a;
+  EXPECT_EQ(a.find("lower alpha"), std::string::npos) << a;
+  // K = 35: 4.5 left above k_g + k_K k_x, so a smaller alpha is the other way out.
+  const std::string either = advice_48(35, 0.5);
+  EXPECT_NE(either.find("or lower alpha below 0.41602"), std::string::npos) << either;  // sqrt(4.5 / 26)
+}
+
+TEST(Conditions, Advice48WhenTheEnclosuresStraddleTheBranchesNamesBothRemedies) {
+  ConditionConstants c = point_constants();
+  c.K_min = Interval(19.0, 20.0);  // straddles alpha^2 lambda + k_g = 19.5
+  const auto rs = evaluate_conditions(c, scalar_gains(400, 1, 100), Interval(0.5));
+  EXPECT_EQ(find(rs, "48").truth, Truth::kViolated);
+  EXPECT_EQ(find(rs, "48").advice, "a property of the suspension and alpha: lower alpha, or shrink the passive domain (smaller k_K, k_x)");
+}
+
 // Condition (46): lambda_min(K_P - K_I/alpha) > alpha^2 lambda + k_g = 6.5 + 13 = 19.5 at alpha = 0.5.
 TEST(Conditions, GainJustAboveOrBelowThe46ThresholdFlipsIt) {
   const ConditionConstants c = point_constants();
