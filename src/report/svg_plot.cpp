@@ -14,6 +14,7 @@ namespace fbv::svg {
 namespace {
 
 constexpr double kLeft = 72, kRight = 16, kTop = 36, kBottom = 52;
+constexpr double kCharWidth = 6.6;
 
 std::string style_attributes(const Style& s) {
   std::string a = fmt::format(R"(stroke="{}" stroke-width="{}" fill="{}")", escape_xml(s.stroke), s.stroke_width,
@@ -179,9 +180,14 @@ std::string Plot::render() const {
   s += fmt::format(R"svg(<text x="16" y="{0:.1f}" font-size="12" text-anchor="middle" transform="rotate(-90 16 {0:.1f})">{1}</text>)svg",
                    (top + bottom) / 2, escape_xml(y_label_)) +
        "\n";
+  // SVG has no text metrics: a legend line is taken as wide as kCharWidth per character (at
+  // font-size 11, above the average advance of sans-serif faces), and the legend moves left until
+  // its longest line ends inside the figure.
+  std::size_t longest = 0;
+  for (const auto& entry : legend_) longest = std::max(longest, entry.first.size());
+  const double lx = std::max(left + 4, std::min(right - 170, width_ - 4 - 24 - kCharWidth * static_cast<double>(longest)));
   double ly = top + 14;
   for (const auto& [text, style] : legend_) {
-    const double lx = right - 170;
     if (style.fill != "none")
       s += fmt::format(R"(<rect x="{:.1f}" y="{:.1f}" width="18" height="10" {}/>)", lx, ly - 9, style_attributes(style));
     else

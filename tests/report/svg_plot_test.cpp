@@ -85,6 +85,22 @@ TEST(Plot, RendersEscapedTextAndEveryElement) {
   EXPECT_EQ(s.rfind("</svg>"), s.size() - 7);
 }
 
+// A long legend line (the region figures' "guaranteed: xi_sound < ..." entries) moves the
+// legend left so that the line, at 6.6 px per character, ends inside the figure's width.
+TEST(Plot, LegendLinesEndInsideTheFigure) {
+  for (const std::string& text : {std::string("short"), std::string("guaranteed: xi_sound below 0.0612345 and some more words")}) {
+    Plot p("t", "x", "y", {0, 1}, {0, 1});
+    p.line({0, 1}, {0, 1}, Style{}, text);
+    const std::string s = p.render();
+    const std::size_t at = s.find(">" + text + "<");
+    ASSERT_NE(at, std::string::npos);
+    const std::size_t x = s.rfind("<text x=\"", at);
+    const double start = std::stod(s.substr(x + 9));
+    EXPECT_LE(start + 6.6 * static_cast<double>(text.size()), 640.0) << text;
+    EXPECT_GE(start, 72.0) << text;
+  }
+}
+
 TEST(WriteCsv, ShortColumnsLeaveEmptyCellsAndValuesRoundTrip) {
   const auto file = std::filesystem::temp_directory_path() / ("fbv-csv-" + std::to_string(::getpid()) + ".csv");
   write_csv(file, {"a", "b"}, {{0.1, 1.0 / 3}, {2.5}});
