@@ -1,12 +1,18 @@
 #include "fbv/certify/sweep.hpp"
 
+#include <utility>
+
 #include <fmt/format.h>
 
 namespace fbv {
 
 GainsVerdict certify_gains(const RobotModel& robot, const Gains& gains, const ConstantsOptions& options) {
+  return verdict_on_constants(compute_constants(robot, options, constants_the_conditions_use()), gains);
+}
+
+GainsVerdict verdict_on_constants(ConstantsReport report, const Gains& gains) {
   GainsVerdict v;
-  v.report = compute_constants(robot, options, constants_the_conditions_use());
+  v.report = std::move(report);
   const ConditionConstants constants = condition_constants(v.report);
   const AlphaOfGains alpha = alpha_of_gains(constants, gains);
   v.alpha = alpha.alpha;

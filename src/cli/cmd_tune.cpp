@@ -7,7 +7,10 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "fbv/certify/certificate.hpp"
 #include "fbv/certify/conditions.hpp"
+#include "fbv/certify/gains.hpp"
+#include "fbv/certify/sweep.hpp"
 #include "fbv/certify/tune.hpp"
 #include "fbv/exit_codes.hpp"
 #include "fbv/io/constants_json.hpp"
@@ -19,7 +22,7 @@ namespace fbv::cli {
 namespace {
 
 struct TuneArgs {
-  std::string model, out, figures;
+  std::string model, out, cert, figures;
   std::optional<double> alpha, k_I;
   double margin = 0.1;
   SearchArgs search{.time_limit = 30};
@@ -97,7 +100,26 @@ void write_gains(const std::filesystem::path& out, const std::filesystem::path& 
                    t.K_D.text);
 }
 
+// The certificate of the gains file just written, from the constants that tuned it: the same
+// search as `--certify OUT` with the same budget, done once.
+Verdict write_certificate_of(const TuneArgs& a, const RobotModel& robot, const ConstantsReport& report) {
+  const Gains gains = load_gains(a.out, robot);
+  const GainsVerdict v = verdict_on_constants(report, gains);
+  CertificateFile::write(make_certificate({robot, gains, v.report, v.alpha_enclosure, v.alpha_chosen, v.conditions, v.verdict}, a.cert),
+                         a.cert);
+  if (!a.json)
+    std::cout << fmt::format("wrote {} ({}: {}; replay it: fbverify check {})\n", a.cert, to_string(v.verdict),
+                             v.verdict == Verdict::kCertified ? std::string("the suggested gains certify") : limiting_conditions(v.conditions),
+                             a.cert);
+  return v.verdict;
+}
+
 int tune_command(const TuneArgs& a) {
+  if (!a.cert.empty() && a.out.empty())
+    throw InputError({a.cert}, "--cert certifies the gains file that --out writes: give --out too");
+  for (const std::string& file : {a.out, a.cert})
+    if (const auto folder = std::filesystem::path(file).parent_path(); !file.empty() && !folder.empty() && !std::filesystem::is_directory(folder))
+      throw InputError({file}, "cannot write here: the folder " + folder.string() + " does not exist; create it first");
   const RobotModel robot = load_model(a.model);
   if (robot.n_passive == 0)
     throw InputError({a.model}, "the model has no passive coordinates: conditions (48)-(50) need a suspension");
@@ -116,11 +138,14 @@ int tune_command(const TuneArgs& a) {
     write_gains(a.out, a.model, t);
     if (!a.json) std::cout << "wrote " << a.out << " (check it: fbverify --certify " << a.out << ")\n";
   }
+  const Verdict verdict = a.cert.empty() ? Verdict::kCertified : write_certificate_of(a, robot, report);
   if (!a.figures.empty()) {
     write_tune_figures(constants, t, a.figures);
     if (!a.json) std::cout << "wrote " << a.figures << "/tune-kd.svg, tune-kp.svg and their data (.csv)\n";
   }
-  return exit_code::kSuccess;
+  return verdict == Verdict::kCertified ? exit_code::kSuccess
+         : verdict == Verdict::kNotCertified ? exit_code::kNotCertified
+                                             : exit_code::kInconclusive;
 }
 
 }  // namespace
@@ -135,6 +160,8 @@ void register_tune(CLI::App& app, CommandRunner& runner) {
   cmd->add_option("--margin", args.margin, "safety margin above each bound (default 0.1: 10%)")
       ->check(positive_number("the relative margin above each bound"));
   cmd->add_option("--out", args.out, "write the suggested gains file (model: relative to it)");
+  cmd->add_option("--cert", args.cert,
+                  "also write the certificate of the --out gains file, from the same constants (fbverify check replays it)");
   cmd->add_option("--figures", args.figures, "write tune-kd.svg, tune-kp.svg and their .csv data to this folder");
   add_search_options(cmd, args.search);
   cmd->add_flag("--json", args.json, "JSON output");

@@ -43,6 +43,21 @@ TEST(TuneCli, SuggestedGainsFileCertifiesWithTheSameBudget) {
   EXPECT_NE(read_all(dir.path() / "figures" / "tune-kp.svg").find("chosen: alpha = "), std::string::npos);
 }
 
+// --cert: the certificate of the suggested gains from the constants that tuned them, which the
+// checker replays; --cert needs the --out file it certifies.
+TEST(TuneCli, CertWritesTheCertificateOfTheSuggestedGainsThatCheckReplays) {
+  const ScratchDir dir;
+  const auto gains = dir.path() / "gains.yaml", cert = dir.path() / "gains.cert.json";
+  const test::Run tuned = run_fbverify(dir, "tune " + quoted(fast_planar()) + " --out " + quoted(gains) + " --cert " + quoted(cert) + kBudget);
+  ASSERT_EQ(tuned.exit_code, exit_code::kSuccess) << tuned.out << tuned.err;
+  EXPECT_NE(tuned.out.find("certified: the suggested gains certify"), std::string::npos) << tuned.out;
+  const test::Run checked = run_fbverify(dir, "check " + quoted(cert));
+  EXPECT_EQ(checked.exit_code, exit_code::kSuccess) << checked.out << checked.err;
+  const test::Run alone = run_fbverify(dir, "tune " + quoted(fast_planar()) + " --cert " + quoted(cert) + kBudget);
+  EXPECT_EQ(alone.exit_code, exit_code::kBadInput) << alone.out << alone.err;
+  EXPECT_NE(alone.err.find("give --out too"), std::string::npos) << alone.err;
+}
+
 // On |q_R| <= pi/2 the spring has no stiffness near the edge: K <= k for sure, no alpha exists.
 TEST(TuneCli, EmptyAlphaRangeExitsNotCertifiedAndSaysWhy) {
   const ScratchDir dir;

@@ -24,6 +24,8 @@ struct GainsVerdict {
   AlphaRange alpha_range;  // (50) for the certified constants
 };
 GainsVerdict certify_gains(const RobotModel& robot, const Gains& gains, const ConstantsOptions& options);
+// The verdict on gains from constants already certified for the same model (tune --cert).
+GainsVerdict verdict_on_constants(ConstantsReport report, const Gains& gains);
 
 // The deciding conditions that do not hold, e.g. "(46) violated, margin -26.6".
 std::string limiting_conditions(const std::vector<ConditionResult>& conditions);
