@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer harnesses of tests/fuzz with clang, ASan and UBSan (build-fuzz/) and runs
-# each for SECONDS (default 60), one after the other. A harness's corpus is the seeds
+# each for SECONDS (default 60), as many at a time as there are cores. A harness's corpus is the seeds
 # (BUILD/fuzz-seeds/NAME: models/ files, copied at configure time), the committed
 # tests/fuzz/seeds/NAME, and what earlier runs found (BUILD/fuzz-corpus/NAME, where new
 # inputs go). A crash, a sanitizer report, an input slower than 10 s or an exception other than
@@ -25,20 +25,37 @@ if [ ${#names[@]} -eq 0 ]; then
   done
 fi
 mkdir -p "$BUILD_DIR"/fuzz-crashes
-failed=()
-for name in "${names[@]}"; do
+# One harness: its log in BUILD/fuzz-NAME.log, its status (ok or FAILED) in BUILD/fuzz-NAME.status.
+fuzz_one() {
+  local name=$1 status=FAILED
   mkdir -p "$BUILD_DIR/fuzz-corpus/$name"
-  dictionary=()
+  local dictionary=()
   if [ -f "tests/fuzz/$name.dict" ]; then dictionary=(-dict="tests/fuzz/$name.dict"); fi
-  echo "== fuzz_$name for ${seconds} s"
   if "$BUILD_DIR"/tests/fuzz/fuzz_"$name" "$BUILD_DIR/fuzz-corpus/$name" "$BUILD_DIR/fuzz-seeds/$name" \
        "tests/fuzz/seeds/$name" "${dictionary[@]}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 \
        -artifact_prefix="$BUILD_DIR/fuzz-crashes/$name-" -print_final_stats=1 >"$BUILD_DIR/fuzz-$name.log" 2>&1; then
     status=ok
-  else
-    status=FAILED
-    failed+=("$name")
   fi
+  echo "$status" >"$BUILD_DIR/fuzz-$name.status"
+}
+# The harnesses share the cores: nproc at a time, each for SECONDS.
+jobs_at_once=$(nproc)
+running=0
+rm -f "$BUILD_DIR"/fuzz-*.status
+for name in "${names[@]}"; do
+  echo "== fuzz_$name for ${seconds} s"
+  fuzz_one "$name" &
+  running=$((running + 1))
+  if [ "$running" -ge "$jobs_at_once" ]; then
+    wait -n || true
+    running=$((running - 1))
+  fi
+done
+wait
+failed=()
+for name in "${names[@]}"; do
+  status=$(cat "$BUILD_DIR/fuzz-$name.status" 2>/dev/null || echo FAILED)
+  [ "$status" = ok ] || failed+=("$name")
   executions=$(sed -n 's/^stat::number_of_executed_units: *//p' "$BUILD_DIR/fuzz-$name.log")
   echo "fuzz_$name: $status, ${executions:-?} executions, $(ls "$BUILD_DIR/fuzz-corpus/$name" | wc -l) corpus files" \
        "(log: $BUILD_DIR/fuzz-$name.log)"
