@@ -8,6 +8,7 @@
 # Environment:
 #   BUILD_DIR       [build]   the build measured
 #   BASELINE_DIR    [none]    a build to measure beside it
+#   BASELINE_LABEL  [BASELINE_DIR/fbverify]  what the document calls it
 #   ARM_TIME_LIMIT  [120]     the arm's limit per constant, seconds (the target's is 120)
 #   THREAD_BOXES    [20000]   the box budget of the thread-scaling runs
 #   TIME_SCALE      [1]       multiplies the rover's and planar limits (a quick look; the document
@@ -17,6 +18,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD_DIR=${BUILD_DIR:-build}
 BASELINE_DIR=${BASELINE_DIR:-}
+BASELINE_LABEL=${BASELINE_LABEL:-$BASELINE_DIR/fbverify}
 ARM_TIME_LIMIT=${ARM_TIME_LIMIT:-120}
 THREAD_BOXES=${THREAD_BOXES:-20000}
 TIME_SCALE=${TIME_SCALE:-1}
@@ -47,12 +49,14 @@ figures() {  # JSON CONSTANT
       def s: if . == null then "-" else (. * 10 | round / 10 | tostring) + " s" end;
     [(if $e.sense == "supremum" then ratio($e.upper; $e.lower) else ratio($e.lower; $e.upper) end),
      (gap($e) | . * 1000 | round / 1000), (at(0.01) | s), (at(0.001) | s), ($e.seconds * 10 | round / 10),
-     ($e.lower | tostring), ($e.upper | tostring)] | @tsv' "$1"
+     ($e.lower | tostring), ($e.upper | tostring),
+     (if $e.sense == "supremum" then rawratio($e.upper; $e.lower) else rawratio($e.lower; $e.upper) end), gap($e)] | @tsv' "$1"
 }
 # The relative gap as the search defines it (0 when both ends are 0), and a ratio of ends.
 jq_defs='def gap($e): ([($e.upper | fabs), ($e.lower | fabs)] | max) as $m
     | if $m == 0 then 0 else ($e.upper - $e.lower) / $m end;
-  def ratio($a; $b): if $a == $b then 1 elif $b == 0 then "inf" else $a / $b * 10000 | round / 10000 end; '
+  def rawratio($a; $b): if $a == $b then 1 elif $b == 0 then "inf" else $a / $b end;
+  def ratio($a; $b): rawratio($a; $b) | if type == "number" then . * 10000 | round / 10000 else . end; '
 
 rows=()
 met_list=()
@@ -65,10 +69,10 @@ case_row() {
   for b in "${builds[@]}"; do
     fbv "$b" constants "$model" --only "$constant" --gap "$gap" --time-limit "$limit" --json --quiet \
       >"$tmp/$i.json"
-    IFS=$'\t' read -r ratio rgap t2 t3 secs lo hi < <(figures "$tmp/$i.json" "$constant")
+    IFS=$'\t' read -r ratio rgap t2 t3 secs lo hi exact_ratio exact_gap < <(figures "$tmp/$i.json" "$constant")
     lo=$(printf '%.6g' "$lo") hi=$(printf '%.6g' "$hi")
     if [ "$i" = 0 ]; then
-      verdict=$(awk -v r="$ratio" -v t="$target" 'BEGIN { print ((t >= 1 && r <= t) || (t < 1 && r >= t)) ? "met" : "not met" }')
+      verdict=$(awk -v r="$exact_ratio" -v t="$target" 'BEGIN { print (r != "inf" && ((t >= 1 && r <= t) || (t < 1 && r >= t))) ? "met" : "not met" }')
       cells="[$lo, $hi] | $ratio | $rgap | $t2 | $t3 | **$verdict**"
     else
       cells="$cells | $ratio | $t2 | $t3"
@@ -112,17 +116,24 @@ if [ "$planar_verdict" = met ]; then met_list+=("planar"); else missed_list+=("p
 # The arm: the shipped Kinova Jaco 2 on the rover (6 active joints, 9 coordinates), every
 # constant that (45)-(50) use, to 1e-2.
 arm=models/jaco-on-rover/model.yaml
+arm_constants=(lambda_max_H k_g k_K k_x min_lambda_min_K_s min_lambda_min_B_s max_skew_K_s max_skew_B_s)
+only=()
+for constant in "${arm_constants[@]}"; do only+=(--only "$constant"); done
+i=0
+for b in "${builds[@]}"; do  # one run per build: k_x, which the minima over ||x_p|| <= k_x need, is searched once
+  fbv "$b" constants "$arm" "${only[@]}" --gap 1e-2 --time-limit "$ARM_TIME_LIMIT" --json --quiet >"$tmp/arm$i.json"
+  i=$((i + 1))
+done
 arm_rows=()
-for constant in lambda_max_H k_g k_K k_x min_lambda_min_K_s min_lambda_min_B_s max_skew_K_s max_skew_B_s; do
+for constant in "${arm_constants[@]}"; do
   cells=""
   i=0
   for b in "${builds[@]}"; do
-    fbv "$b" constants "$arm" --only "$constant" --gap 1e-2 --time-limit "$ARM_TIME_LIMIT" --json --quiet >"$tmp/arm$i.json"
-    IFS=$'\t' read -r ratio rgap t2 t3 secs lo hi < <(figures "$tmp/arm$i.json" "$constant")
+    IFS=$'\t' read -r ratio rgap t2 t3 secs lo hi exact_ratio exact_gap < <(figures "$tmp/arm$i.json" "$constant")
     lo=$(printf '%.6g' "$lo") hi=$(printf '%.6g' "$hi")
     if [ "$i" = 0 ]; then
-      verdict=$([ "$t2" != - ] && echo met || echo "not met")
-      cells="[$lo, $hi] | $rgap | $t2 | **$verdict**"
+      verdict=$(awk -v g="$exact_gap" 'BEGIN { print (g <= 1e-2) ? "met" : "not met" }')
+      cells="[$lo, $hi] | $rgap | $t2 | $secs s | **$verdict**"
       if [ "$verdict" = met ]; then met_list+=("arm $constant"); else missed_list+=("arm $constant"); fi
     else
       cells="$cells | $rgap | $t2"
@@ -162,13 +173,13 @@ planar_sep=""
 thread_head=""
 thread_sep=""
 if [ -n "$BASELINE_DIR" ]; then
-  baseline_head=" baseline ratio | baseline 1e-2 | baseline 1e-3 |"
+  baseline_head=" B: ratio | B: 1e-2 | B: 1e-3 |"
   baseline_sep="---:|---:|---:|"
-  arm_head=" baseline gap | baseline 1e-2 |"
+  arm_head=" B: gap | B: 1e-2 |"
   arm_sep="---:|---:|"
-  planar_head=" baseline |"
+  planar_head=" B |"
   planar_sep="---|"
-  thread_head=" baseline speed-up |"
+  thread_head=" B: speed-up |"
   thread_sep="---:|"
 fi
 scale_note=""
@@ -182,7 +193,7 @@ Generated by \`scripts/tightness-benchmark.sh\`; do not edit. Machine: $(nproc) 
 $load_before before the run and $load_after after it. All threads, wall time. Each constant is
 searched once for its target's time limit; "ratio" is upper / lower for a supremum and lower /
 upper for an infimum (the form of the target), "1e-2" and "1e-3" the time the search first proved
-that relative gap ("-": not within the limit).$scale_note ${BASELINE_DIR:+The baseline columns are \`$BASELINE_DIR/fbverify\`, measured in the same run.}
+that relative gap ("-": not within the limit), "met?" is read off the final enclosure.$scale_note ${BASELINE_DIR:+The columns marked B are $BASELINE_LABEL, measured in the same run.}
 
 **Met:** $(join "${met_list[@]:-none}").
 **Not met:** $(join "${missed_list[@]:-none}").
@@ -210,8 +221,8 @@ Target: every constant that (45)–(50) use to a 1e-2 gap in ≤ 120 s each; thi
 $ARM_TIME_LIMIT s per constant. No 7-joint model ships (the Jaco 2 has 6 joints), so the 7-joint
 target is not measured here.
 
-| constant | enclosure | gap | 1e-2 | met? |$arm_head
-|---|---|---:|---:|---|$arm_sep
+| constant | enclosure | gap | 1e-2 | seconds | met? |$arm_head
+|---|---|---:|---:|---:|---|$arm_sep
 EOF
   printf '%s\n' "${arm_rows[@]}"
   cat <<EOF

@@ -17,7 +17,11 @@ nlohmann::json constants_to_json(const ConstantsReport& report) {
     e["boxes"] = c.boxes;
     e["seconds"] = c.seconds;
     e["gap_reached"] = nlohmann::json::array();
-    for (const auto& m : c.milestones) e["gap_reached"].push_back({{"gap", m.gap}, {"seconds", m.seconds}, {"boxes", m.boxes}});
+    // A search can prove a gap that the reported enclosure does not have (the minima over
+    // ||x_p|| <= k_x search the ball of k_x's upper end and report the attained side at its lower
+    // end): only the gaps the enclosure has are listed.
+    for (const auto& m : c.milestones)
+      if (m.gap >= c.relative_gap()) e["gap_reached"].push_back({{"gap", m.gap}, {"seconds", m.seconds}, {"boxes", m.boxes}});
     if (!c.note.empty()) e["note"] = c.note;
   }
   return j;
