@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Regenerates the shipped tuned gains files and every certificate in proofs/ (proofs/README.md):
+# Regenerates the shipped tuned gains files, tune's figures of two of them (docs/figures/tune-*/)
+# and every certificate in proofs/ (proofs/README.md):
 # box budgets (--time-limit 0 --max-boxes N), so the same inputs give the same files on any
 # machine and under any load. Fails if a certificate's verdict is not "certified".
 # Environment: BUILD_DIR [build].
@@ -8,11 +9,13 @@ cd "$(dirname "$0")/.."
 fbv="${BUILD_DIR:-build}/fbverify"
 
 # tuned MODEL ALPHA KI BOXES OUT LINE...: `fbverify tune` writes OUT; the LINEs (where the file
-# comes from) go above tune's own header.
+# comes from) go above tune's own header. With FIGURES=DIR, tune's figures go to DIR too.
 tuned() {
-  local model=$1 alpha=$2 ki=$3 boxes=$4 out=$5
+  local model=$1 alpha=$2 ki=$3 boxes=$4 out=$5 figures=()
   shift 5
-  "$fbv" tune "$model" --alpha "$alpha" --ki "$ki" --time-limit 0 --max-boxes "$boxes" --out "$out" --quiet >/dev/null
+  if [ -n "${FIGURES:-}" ]; then figures=(--figures "$FIGURES"); fi
+  "$fbv" tune "$model" --alpha "$alpha" --ki "$ki" --time-limit 0 --max-boxes "$boxes" --out "$out" "${figures[@]}" \
+    --quiet >/dev/null
   local body
   body=$(cat "$out")
   { printf '%s\n' "$@" \
@@ -30,10 +33,10 @@ certify() {  # GAINS BOXES CERT
   echo "proofs.sh: $3 (certified, $2 boxes per constant)"
 }
 
-tuned models/rover/model-small-passive.yaml 0.5 25 2000 models/rover/gains-paper-tuned.yaml \
+FIGURES=docs/figures/tune-rover tuned models/rover/model-small-passive.yaml 0.5 25 2000 models/rover/gains-paper-tuned.yaml \
   "# The certified gains nearest to the paper's eq. (62) on model-small-passive.yaml: the same alpha" \
   "# (0.5) and K_I (25 I); K_P and K_D 10% above the proven bounds of (46), (47). Made by"
-tuned models/planar/model-pitch-1.4.yaml 0.8 45 5000 models/planar/gains-paper-tuned.yaml \
+FIGURES=docs/figures/tune-planar tuned models/planar/model-pitch-1.4.yaml 0.8 45 5000 models/planar/gains-paper-tuned.yaml \
   "# The certified gains nearest to the paper's Table I on model-pitch-1.4.yaml: the same alpha (0.8)" \
   "# and K_I (45 I); K_P and K_D 10% above the proven bounds of (46), (47). Made by"
 tuned models/jaco-on-rover/model-3-joints.yaml 0.704 45.2 2000 models/jaco-on-rover/gains-tuned-3-joints.yaml \
