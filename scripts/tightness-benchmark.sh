@@ -58,9 +58,18 @@ jq_defs='def gap($e): ([($e.upper | fabs), ($e.lower | fabs)] | max) as $m
   def rawratio($a; $b): if $a == $b then 1 elif $b == 0 then "inf" else $a / $b end;
   def ratio($a; $b): rawratio($a; $b) | if type == "number" then . * 10000 | round / 10000 else . end; '
 
+# read_figures JSON CONSTANT: sets ratio rgap t2 t3 secs exact_ratio exact_gap, and lo, hi to 6 digits.
+read_figures() {
+  IFS=$'\t' read -r ratio rgap t2 t3 secs lo hi exact_ratio exact_gap < <(figures "$1" "$2")
+  lo=$(printf '%.6g' "$lo") hi=$(printf '%.6g' "$hi")
+}
+
 rows=()
 met_list=()
 missed_list=()
+tally() {  # NAME VERDICT
+  if [ "$2" = met ]; then met_list+=("$1"); else missed_list+=("$1"); fi
+}
 # case LABEL MODEL CONSTANT RUN_GAP LIMIT TARGET_RATIO TARGET_TEXT: TARGET_RATIO bounds
 # upper/lower (supremum) from above, lower/upper (infimum) from below.
 case_row() {
@@ -69,8 +78,7 @@ case_row() {
   for b in "${builds[@]}"; do
     fbv "$b" constants "$model" --only "$constant" --gap "$gap" --time-limit "$limit" --json --quiet \
       >"$tmp/$i.json"
-    IFS=$'\t' read -r ratio rgap t2 t3 secs lo hi exact_ratio exact_gap < <(figures "$tmp/$i.json" "$constant")
-    lo=$(printf '%.6g' "$lo") hi=$(printf '%.6g' "$hi")
+    read_figures "$tmp/$i.json" "$constant"
     if [ "$i" = 0 ]; then
       verdict=$(awk -v r="$exact_ratio" -v t="$target" 'BEGIN { print (r != "inf" && ((t >= 1 && r <= t) || (t < 1 && r >= t))) ? "met" : "not met" }')
       cells="[$lo, $hi] | $ratio | $rgap | $t2 | $t3 | **$verdict**"
@@ -80,7 +88,7 @@ case_row() {
     i=$((i + 1))
   done
   rows+=("| $label | $constant | $text in ≤ $limit s | $cells |")
-  if [ "$verdict" = met ]; then met_list+=("$label $constant"); else missed_list+=("$label $constant"); fi
+  tally "$label $constant" "$verdict"
 }
 
 rover=models/rover/model.yaml
@@ -111,7 +119,7 @@ for b in "${builds[@]}"; do
   fi
   i=$((i + 1))
 done
-if [ "$planar_verdict" = met ]; then met_list+=("planar"); else missed_list+=("planar"); fi
+tally planar "$planar_verdict"
 
 # The arm: the shipped Kinova Jaco 2 on the rover (6 active joints, 9 coordinates), every
 # constant that (45)-(50) use, to 1e-2.
@@ -129,12 +137,11 @@ for constant in "${arm_constants[@]}"; do
   cells=""
   i=0
   for b in "${builds[@]}"; do
-    IFS=$'\t' read -r ratio rgap t2 t3 secs lo hi exact_ratio exact_gap < <(figures "$tmp/arm$i.json" "$constant")
-    lo=$(printf '%.6g' "$lo") hi=$(printf '%.6g' "$hi")
+    read_figures "$tmp/arm$i.json" "$constant"
     if [ "$i" = 0 ]; then
       verdict=$(awk -v g="$exact_gap" 'BEGIN { print (g <= 1e-2) ? "met" : "not met" }')
       cells="[$lo, $hi] | $rgap | $t2 | $secs s | **$verdict**"
-      if [ "$verdict" = met ]; then met_list+=("arm $constant"); else missed_list+=("arm $constant"); fi
+      tally "arm $constant" "$verdict"
     else
       cells="$cells | $rgap | $t2"
     fi
@@ -156,7 +163,7 @@ for b in "${builds[@]}"; do
   if [ "$i" = 0 ]; then
     thread_verdict=$(awk -v r="$ratio" 'BEGIN { print (r >= 1.8) ? "met" : "not met" }')
     thread_cells="$rate1 | $rate2 | $ratio | **$thread_verdict**"
-    if [ "$thread_verdict" = met ]; then met_list+=("threads"); else missed_list+=("threads"); fi
+    tally threads "$thread_verdict"
   else
     thread_cells="$thread_cells | $ratio"
   fi
