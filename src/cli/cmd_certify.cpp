@@ -99,12 +99,8 @@ void print_screen(Verdict verdict, double alpha, bool chosen, const std::vector<
 
 // The output files' formats and folders are checked before the search, not after it.
 void check_report_names(const CertifyArgs& a) {
-  for (const std::string& file : {a.json_out, a.cert, a.report, a.junit}) {
-    if (file.empty()) continue;
-    const std::filesystem::path folder = std::filesystem::path(file).parent_path();
-    if (!folder.empty() && !std::filesystem::is_directory(folder))
-      throw InputError({file}, "cannot write here: the folder " + folder.string() + " does not exist; create it first");
-  }
+  for (const std::string& file : {a.json_out, a.cert, a.report, a.junit})
+    if (!file.empty()) require_output_folder_of(file);
   if (!a.report.empty() && report::format_of(a.report) == report::Format::kJunit)
     throw InputError({a.report}, "--report writes .md or .html; use --junit for JUnit XML");
   if (!a.junit.empty() && report::format_of(a.junit) != report::Format::kJunit)

@@ -1,12 +1,12 @@
 // fbverify export-mjcf MODEL [--out FILE]: the model as a MuJoCo MJCF document (what
 // `fbverify simulate` loads), to stdout or a file.
-#include <fstream>
 #include <iostream>
 
 #include "cli/commands.hpp"
 #include "fbv/exit_codes.hpp"
 #include "fbv/io/input_error.hpp"
 #include "fbv/io/mjcf_export.hpp"
+#include "fbv/io/output_file.hpp"
 
 namespace fbv::cli {
 namespace {
@@ -21,9 +21,7 @@ int export_mjcf_command(const ExportArgs& a) {
     std::cout << xml;
     return exit_code::kSuccess;
   }
-  std::ofstream file(a.out, std::ios::binary);
-  file << xml;
-  if (!file.flush()) throw InputError({a.out}, "cannot write the MJCF file: check the folder exists and is writable");
+  write_output_file(a.out, xml, "MJCF file");
   return exit_code::kSuccess;
 }
 

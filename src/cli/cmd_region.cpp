@@ -3,13 +3,13 @@
 #include <fmt/format.h>
 
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
 #include "fbv/exit_codes.hpp"
 #include "fbv/io/input_error.hpp"
+#include "fbv/io/output_file.hpp"
 #include "fbv/region/region.hpp"
 #include "fbv/report/svg_plot.hpp"
 
@@ -172,7 +172,7 @@ void write_figure(const RegionResult& r, const SliceRegion& s, const std::filesy
     plot.line(xs, level_curve(r.xi_paper, s.slice, s.paper.level, xs, y_max), dashed,
               fmt::format("paper's construction: xi = {:.4g}{}", s.paper.level, r.guaranteed ? "" : " (not guaranteed)"));
   }
-  std::ofstream(dir / (stem + ".svg")) << plot.render();
+  write_output_file(dir / (stem + ".svg"), plot.render(), "figure");
   svg::write_csv(dir / (stem + ".csv"), {xl, yl, "xi_paper", "xi_sound", "ell"}, {cx, cy, cxi, csound, cell});
   std::vector<double> c0, c1, c2, c3;
   for (const auto& c : cells) c0.push_back(c[0]), c1.push_back(c[1]), c2.push_back(c[2]), c3.push_back(c[3]);
@@ -251,11 +251,11 @@ int region(const RegionArgs& a) {
   const GainsOnModel in = load_gains_on_model(a.gains, a.model, copts);
   RegionOptions ro;
   ro.time_limit_seconds = a.search.time_limit;
+  if (!a.out.empty()) create_output_folder(a.out, "--out");
   const RegionResult r = compute_region(in.robot, in.gains, in.alpha_enclosure, in.report, copts, slices, ro);
   const nlohmann::json j = result_json(r);
   if (!a.out.empty()) {
-    std::filesystem::create_directories(a.out);
-    std::ofstream(std::filesystem::path(a.out) / "region.json") << j.dump(2) << "\n";
+    write_output_file(std::filesystem::path(a.out) / "region.json", j.dump(2) + "\n", "region");
     for (const auto& s : r.slices) write_figures(r, s, a.out);
   }
   if (a.json)

@@ -8,7 +8,6 @@
 #include <fmt/format.h>
 
 #include <filesystem>
-#include <fstream>
 #include <cstdint>
 #include <iostream>
 #include <limits>
@@ -17,6 +16,7 @@
 #include "cli/commands.hpp"
 #include "fbv/exit_codes.hpp"
 #include "fbv/io/input_error.hpp"
+#include "fbv/io/output_file.hpp"
 #include "fbv/simulate/experiment.hpp"
 #include "fbv/simulate/figures.hpp"
 #include "fbv/simulate/region_check.hpp"
@@ -173,40 +173,30 @@ nlohmann::json result_json(const RobotModel& robot, const SimulateArgs& a, const
 void write_csv(const RobotModel& robot, const std::filesystem::path& dir, const std::vector<Scenario>& scenarios,
                const std::vector<ScenarioResult>& results) {
   const int np = robot.n_passive, n = robot.nq();
-  std::error_code error;
-  std::filesystem::create_directories(dir, error);
   for (std::size_t k = 0; k < results.size(); ++k) {
-    const auto file = dir / fmt::format("move-{:02d}.csv", k + 1);
-    std::ofstream out(file);
-    out << "t";
-    for (const auto& c : robot.coordinates) out << "," << c.name;
-    for (const auto& c : robot.coordinates) out << "," << c.name << "_error";
-    for (int j = 0; j < robot.n_active; ++j) out << ",a_hat_" << robot.coordinates[np + j].name;
-    out << "\n";
+    std::string out = "t";
+    for (const auto& c : robot.coordinates) out += "," + c.name;
+    for (const auto& c : robot.coordinates) out += "," + c.name + "_error";
+    for (int j = 0; j < robot.n_active; ++j) out += ",a_hat_" + robot.coordinates[np + j].name;
+    out += "\n";
     Eigen::VectorXd reference(n);
     reference << results[k].passive_equilibrium, scenarios[k].target;
     for (const auto& s : results[k].trajectory) {
-      out << fmt::format("{:.6f}", s.t);
-      for (int i = 0; i < n; ++i) out << fmt::format(",{:.9g}", s.x[i]);
-      for (int i = 0; i < n; ++i) out << fmt::format(",{:.9g}", s.x[i] - reference[i]);
-      for (int j = 0; j < robot.n_active; ++j) out << fmt::format(",{:.9g}", s.a_hat[j]);
-      out << "\n";
+      out += fmt::format("{:.6f}", s.t);
+      for (int i = 0; i < n; ++i) out += fmt::format(",{:.9g}", s.x[i]);
+      for (int i = 0; i < n; ++i) out += fmt::format(",{:.9g}", s.x[i] - reference[i]);
+      for (int j = 0; j < robot.n_active; ++j) out += fmt::format(",{:.9g}", s.a_hat[j]);
+      out += "\n";
     }
-    if (!out.flush()) throw InputError({file.string()}, "cannot write: check the --csv folder is writable");
+    write_output_file(dir / fmt::format("move-{:02d}.csv", k + 1), out, "CSV file");
   }
-}
-
-void write_text(const std::filesystem::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::binary);
-  out << text;
-  if (!out.flush()) throw InputError({file.string()}, "cannot write: check the --svg folder exists and is writable");
 }
 
 void write_figures(const RobotModel& robot, const SimulateArgs& a, const std::vector<Scenario>& scenarios,
                    const std::vector<ScenarioResult>& results) {
   const std::string what = a.title.empty() ? fmt::format("{}, K_D x {:g}", robot.name, a.detune) : a.title;
-  write_text(a.svg + "-joints.svg", joint_error_figure(robot, scenarios, results, what + ": active joint errors"));
-  write_text(a.svg + "-base.svg", base_angle_figure(robot, results, what + ": base angle errors"));
+  write_output_file(a.svg + "-joints.svg", joint_error_figure(robot, scenarios, results, what + ": active joint errors"), "figure");
+  write_output_file(a.svg + "-base.svg", base_angle_figure(robot, results, what + ": base angle errors"), "figure");
 }
 
 // Halving the step: the metrics must change by less than kStepConvergenceTolerance.
@@ -234,6 +224,8 @@ int simulate_command(const SimulateArgs& a) {
   const RobotModel robot = load_model(model_of_gains(a.gains, a.model));
   if (robot.n_active == 0) throw InputError({robot.model_file.string()}, "the model has no active joints to move");
   const Gains gains = load_gains(a.gains, robot);
+  if (!a.csv.empty()) create_output_folder(a.csv, "--csv");
+  if (!a.svg.empty()) require_output_folder_of(a.svg + "-joints.svg");
   const PidController controller = pid_controller(gains, Eigen::VectorXd::Zero(robot.n_active), a.detune);
   const std::vector<Scenario> scenarios = step_scenarios(robot, controller, a.targets, a.seed, a.integral_start);
   const MujocoModel mujoco(robot);

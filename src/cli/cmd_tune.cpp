@@ -2,7 +2,6 @@
 // lambda_min(K_D) for an alpha and K_I, and a gains file a safety margin above them.
 #include <fmt/format.h>
 
-#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -15,6 +14,7 @@
 #include "fbv/exit_codes.hpp"
 #include "fbv/io/constants_json.hpp"
 #include "fbv/io/input_error.hpp"
+#include "fbv/io/output_file.hpp"
 #include "fbv/report/tune_figures.hpp"
 #include "fbv/version.hpp"
 
@@ -88,16 +88,14 @@ void print_screen(const Tuning& t, const RobotModel& robot) {
 void write_gains(const std::filesystem::path& out, const std::filesystem::path& model, const Tuning& t) {
   const auto dir = std::filesystem::absolute(out).parent_path();
   const std::string model_entry = std::filesystem::absolute(model).lexically_relative(dir).generic_string();
-  std::ofstream f(out);
-  if (!f) throw InputError({out.string()}, "cannot write this file: check that its folder exists and is writable");
-  f << fmt::format(
+  write_output_file(out, fmt::format(
       "# Suggested by fbverify {} tune: alpha {}, K_I {}; K_P and K_D {:g}% above the proven\n"
       "# lower bounds lambda_min(K_P) > {:.6g} and lambda_min(K_D) > {:.6g} (all x identity).\n"
       "# Check with: fbverify --certify {}\n",
       kVersion, t.alpha_chosen ? "chosen by fbverify" : "as given", t.k_I_chosen ? "chosen by fbverify" : "as given",
-      100 * t.margin, t.bounds.K_P.upper(), t.bounds.K_D.upper(), out.generic_string());
-  f << fmt::format("model: {}\nalpha: {}\nK_P: {}\nK_I: {}\nK_D: {}\n", model_entry, t.alpha.text, t.K_P.text, t.k_I.text,
-                   t.K_D.text);
+      100 * t.margin, t.bounds.K_P.upper(), t.bounds.K_D.upper(), out.generic_string()) +
+      fmt::format("model: {}\nalpha: {}\nK_P: {}\nK_I: {}\nK_D: {}\n", model_entry, t.alpha.text, t.K_P.text, t.k_I.text,
+                  t.K_D.text), "gains file");
 }
 
 // The certificate of the gains file just written, from the constants that tuned it: the same
@@ -118,8 +116,8 @@ int tune_command(const TuneArgs& a) {
   if (!a.cert.empty() && a.out.empty())
     throw InputError({a.cert}, "--cert certifies the gains file that --out writes: give --out too");
   for (const std::string& file : {a.out, a.cert})
-    if (const auto folder = std::filesystem::path(file).parent_path(); !file.empty() && !folder.empty() && !std::filesystem::is_directory(folder))
-      throw InputError({file}, "cannot write here: the folder " + folder.string() + " does not exist; create it first");
+    if (!file.empty()) require_output_folder_of(file);
+  if (!a.figures.empty()) create_output_folder(a.figures, "--figures");
   const RobotModel robot = load_model(a.model);
   if (robot.n_passive == 0)
     throw InputError({a.model}, "the model has no passive coordinates: conditions (48)-(50) need a suspension");

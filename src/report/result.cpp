@@ -1,6 +1,5 @@
 // Reading a certification result back from its JSON, and writing reports to files.
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <sstream>
 
@@ -8,6 +7,7 @@
 #include "fbv/core/interval.hpp"
 #include "fbv/io/input_error.hpp"
 #include "fbv/io/input_file.hpp"
+#include "fbv/io/output_file.hpp"
 #include "fbv/report/report.hpp"
 
 namespace fbv::report {
@@ -82,11 +82,7 @@ Result parse(const nlohmann::json& j) {
   return r;
 }
 
-void write_text(const std::filesystem::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::binary);
-  out << text;
-  if (!out) throw InputError({file.string()}, "cannot write the report here: check that the folder exists and is writable");
-}
+void write_text(const std::filesystem::path& file, const std::string& text) { write_output_file(file, text, "report"); }
 
 }  // namespace
 

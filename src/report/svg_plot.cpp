@@ -5,9 +5,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <fstream>
 
-#include "fbv/io/input_error.hpp"
+#include "fbv/io/output_file.hpp"
 #include "fbv/report/xml_escape.hpp"
 
 namespace fbv::svg {
@@ -201,19 +200,19 @@ std::string Plot::render() const {
 
 void write_csv(const std::filesystem::path& file, const std::vector<std::string>& header,
                const std::vector<std::vector<double>>& columns) {
-  std::ofstream out(file);
-  if (!out) throw InputError({file.string()}, "cannot write this file: check that its folder exists and is writable");
-  for (std::size_t c = 0; c < header.size(); ++c) out << (c ? "," : "") << header[c];
-  out << "\n";
+  std::string out;
+  for (std::size_t c = 0; c < header.size(); ++c) out += (c ? "," : "") + header[c];
+  out += "\n";
   std::size_t rows = 0;
   for (const auto& column : columns) rows = std::max(rows, column.size());
   for (std::size_t r = 0; r < rows; ++r) {
     for (std::size_t c = 0; c < columns.size(); ++c) {
-      if (c) out << ",";
-      if (r < columns[c].size()) out << fmt::format("{:.17g}", columns[c][r]);
+      if (c) out += ",";
+      if (r < columns[c].size()) out += fmt::format("{:.17g}", columns[c][r]);
     }
-    out << "\n";
+    out += "\n";
   }
+  write_output_file(file, out, "CSV file");
 }
 
 }  // namespace fbv::svg

@@ -3,9 +3,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <fstream>
 
-#include "fbv/io/input_error.hpp"
+#include "fbv/io/output_file.hpp"
 
 namespace fbv {
 namespace {
@@ -70,17 +69,11 @@ std::vector<Figure> tune_figures(const ConditionConstants& c, const Tuning& t) {
 }
 
 void write_tune_figures(const ConditionConstants& c, const Tuning& t, const std::filesystem::path& dir) {
-  std::error_code error;
-  std::filesystem::create_directories(dir, error);
-  if (error) throw InputError({dir.string()}, "cannot create this folder: " + error.message());
+  create_output_folder(dir, "figures");
   const TuneFigureData d = tune_figure_data(c, t);
   const std::vector<Figure> figures = figures_of(d, t);
   const char* names[] = {"tune-kd.svg", "tune-kp.svg"};
-  for (std::size_t i = 0; i < figures.size(); ++i) {
-    std::ofstream out(dir / names[i]);
-    if (!out) throw InputError({(dir / names[i]).string()}, "cannot write this file: check that its folder is writable");
-    out << figures[i].svg;
-  }
+  for (std::size_t i = 0; i < figures.size(); ++i) write_output_file(dir / names[i], figures[i].svg, "figure");
   svg::write_csv(dir / "tune-kd.csv", {"alpha", "K_D_bound"}, {d.alpha, d.K_D_bound});
   std::vector<double> alpha, k_I;
   for (double y : d.K_P_bound.y)

@@ -152,6 +152,33 @@ TEST(CliErrors, PayloadOutsideItsRange) {
 
 // `eval --payload candidate=N` evaluates the model at that witness candidate: its H is the
 // library's at_payload model's, and differs from the midpoint model's.
+// Every output option of every command goes through one checked writer: where its file or folder
+// cannot be written (here a regular file stands where a folder must be), exit 3 with the path,
+// before any search or simulation, and no file is left behind.
+TEST(CliErrors, AnOutputThatCannotBeWrittenIsBadInputAndLeavesNoFile) {
+  const ScratchDir dir;
+  const auto blocker = dir.write("blocker", "a file, not a folder\n");
+  const std::string gains = test::quoted(shipped_model("planar/gains-paper-tuned.yaml"));
+  const std::string budget = " --time-limit 0 --max-boxes 50 --quiet";
+  const auto inside = [&](const std::string& name) { return (blocker / name).string(); };
+  expect_bad_input(run_fbverify(dir, "export-mjcf " + test::quoted(shipped_model("planar/model.yaml")) + " --out " + test::quoted(inside("x.xml"))),
+                   inside("x.xml"), "is a file, not a folder");
+  expect_bad_input(run_fbverify(dir, "region " + gains + budget + " --out " + test::quoted(blocker)), blocker.string(),
+                   "a file of that name is in the way");
+  expect_bad_input(run_fbverify(dir, "tune " + test::quoted(shipped_model("planar/model.yaml")) + budget + " --figures " + test::quoted(blocker)),
+                   blocker.string(), "a file of that name is in the way");
+  expect_bad_input(run_fbverify(dir, "simulate " + gains + " --targets 1 --duration 0.01 --csv " + test::quoted(blocker)),
+                   blocker.string(), "a file of that name is in the way");
+  expect_bad_input(run_fbverify(dir, "simulate " + gains + " --targets 1 --duration 0.01 --svg " + test::quoted(inside("fig"))),
+                   inside("fig-joints.svg"), "is a file, not a folder");
+  expect_bad_input(run_fbverify(dir, "--certify " + gains + budget + " --report " + test::quoted(inside("r.md"))), inside("r.md"),
+                   "is a file, not a folder");
+  EXPECT_EQ(read_all(blocker), "a file, not a folder\n");
+  std::size_t files = 0;
+  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir.path())) ++files;
+  EXPECT_EQ(files, 3u) << "only the blocker and run_fbverify's stdout.txt and stderr.txt";
+}
+
 TEST(CliEval, PayloadCandidateIsTheAtPayloadModel) {
   const ScratchDir dir;
   const auto model = shipped_model("rover/model-payload.yaml");
