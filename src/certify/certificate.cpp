@@ -27,7 +27,6 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-constexpr const char* kFormatName = "fbverify-certificate";
 
 // ---- writing -------------------------------------------------------------------------------
 
@@ -171,11 +170,11 @@ class Reader {
 
   Certificate certificate(const Json& root) const {
     const Field r{root, ""};
-    if (!root.is_object() || !root.contains("format") || !root["format"].is_string() || root["format"] != kFormatName) {
+    if (!root.is_object() || !root.contains("format") || !root["format"].is_string() || root["format"] != kCertificateFormatName) {
       if (root.is_object() && root.contains("fbverify_certificate"))
         fail("", "a certificate of format 1 (fbverify 0.1): this fbverify reads format " +
                      std::to_string(kCertificateFormatVersion) + "; certify again to write one");
-      fail("", "not an fbverify certificate (no \"format\": \"" + std::string(kFormatName) + "\")");
+      fail("", "not an fbverify certificate (no \"format\": \"" + std::string(kCertificateFormatName) + "\")");
     }
     if (!root.contains("format_version")) fail("", "missing field `format_version`");
     const Field version = at(r, "format_version");
@@ -299,7 +298,7 @@ Certificate CertificateFile::read(const std::filesystem::path& file) {
 
 std::string CertificateFile::to_text(const Certificate& c) {
   Json j;
-  j["format"] = kFormatName;
+  j["format"] = kCertificateFormatName;
   j["format_version"] = kCertificateFormatVersion;
   j["tool_version"] = c.tool_version;
   j["transcendental_assumption"] = c.transcendental_assumption;

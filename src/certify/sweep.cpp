@@ -6,8 +6,9 @@
 
 namespace fbv {
 
-GainsVerdict certify_gains(const RobotModel& robot, const Gains& gains, const ConstantsOptions& options) {
-  return verdict_on_constants(compute_constants(robot, options, constants_the_conditions_use()), gains);
+GainsVerdict certify_gains(const RobotModel& robot, const Gains& gains, const ConstantsOptions& options,
+                           const std::vector<CertifiedConstant>& proven) {
+  return verdict_on_constants(compute_constants(robot, options, constants_the_conditions_use(), proven), gains);
 }
 
 GainsVerdict verdict_on_constants(ConstantsReport report, const Gains& gains) {

@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -15,6 +17,7 @@
 #include "fbv/constants/constants.hpp"
 #include "fbv/exit_codes.hpp"
 #include "fbv/io/input_error.hpp"
+#include "fbv/io/input_file.hpp"
 
 namespace fbv {
 namespace {
@@ -249,6 +252,62 @@ class Replay {
 };
 
 }  // namespace
+
+ReusedConstants reuse_certified_constants(const fs::path& file, const RobotModel& robot) {
+  ReusedConstants out;
+  const auto json = nlohmann::json::parse(read_input_file(file, kMaxCertificateFileBytes, "--constants file"), nullptr, false);
+  const bool certificate = json.is_object() && json.contains("format") && json["format"] == kCertificateFormatName;
+  if (!certificate) {
+    if (!json.is_object() || !json.contains("constants") || !json["constants"].is_object())
+      throw InputError({file.string()}, "--constants takes a certificate (--cert of --certify or tune) or the JSON of "
+                                        "`fbverify constants --json`; this file is neither");
+    out.notes.push_back(file.string() + ": the JSON of `constants` has no covers, so none of its bounds is a proof: every "
+                                        "constant is searched (give the certificate that --cert writes to reuse a proof)");
+    return out;
+  }
+  const Certificate cert = CertificateFile::read(file);
+  std::set<std::string> digests;
+  std::string model_digest;
+  for (const auto& [path, digest] : cert.input_sha256) {
+    digests.insert(digest);
+    if (path == cert.model) model_digest = digest;
+  }
+  bool same_model = model_digest == sha256_of_file(robot.model_file);
+  for (const auto& f : robot.input_files) same_model = same_model && digests.count(sha256_of_file(f));
+  if (!same_model) {
+    out.notes.push_back(file.string() + ": certifies another model (its model files hash differently from " +
+                        robot.model_file.string() + "'s): nothing reused, every constant is searched");
+    return out;
+  }
+
+  CheckReport report;
+  Replay replay(report, {});
+  std::vector<std::string> reused, searched;
+  bool have_k_x = false;
+  std::vector<std::string> order = constants_the_conditions_use();
+  std::stable_partition(order.begin(), order.end(), [](const std::string& n) { return n == "k_x"; });
+  for (const std::string& name : order) {
+    const auto entry = std::find_if(cert.constants.begin(), cert.constants.end(), [&](const auto& e) { return e.name == name; });
+    const bool ball = name == "min_lambda_min_K_s" || name == "min_lambda_min_B_s";
+    std::optional<CertifiedConstant> c;
+    const std::size_t failed_before = report.failed.size();
+    if (entry != cert.constants.end() && (!ball || have_k_x))
+      c = replay.constant(robot, *entry, constant_problem(robot, name, ball ? replay.ball_radius_ : 0.0));
+    if (!c || report.failed.size() != failed_before || !c->valid) {
+      searched.push_back(name);
+      continue;
+    }
+    if (name == "k_x") have_k_x = true, replay.ball_radius_ = c->upper;
+    reused.push_back(name);
+    out.constants.push_back(std::move(*c));
+  }
+  if (!reused.empty())
+    out.notes.push_back(fmt::format("{}: reused {} (each cover replayed on this model)", file.string(), fmt::join(reused, ", ")));
+  if (!searched.empty())
+    out.notes.push_back(fmt::format("{}: searched {} (not in the certificate, not replaying bit for bit{})", file.string(),
+                                    fmt::join(searched, ", "), have_k_x ? "" : ", or a minimum over the ball of a k_x not reused"));
+  return out;
+}
 
 int exit_code_of(const CheckReport& report) {
   if (!report.replays()) return exit_code::kCertificateRejected;

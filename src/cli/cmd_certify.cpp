@@ -22,7 +22,7 @@ namespace fbv::cli {
 namespace {
 
 struct CertifyArgs {
-  std::string gains, model, json_out, cert, report, junit;
+  std::string gains, model, json_out, cert, report, junit, constants;
   SearchArgs search{.time_limit = 30};
   bool json = false;
   bool assume_integral = false;
@@ -163,8 +163,12 @@ int certify(const CertifyArgs& a) {
   const Gains gains = load_gains(a.gains, robot, {.assume_integral = a.assume_integral});
   if (robot.n_passive == 0)
     throw InputError({model_path.string()}, "the model has no passive coordinates: conditions (48)-(50) need a suspension");
-  if (a.max_payload || a.sweep_domain) return sweep(robot, gains, a);
-  const GainsVerdict o = certify_gains(robot, gains, options_of(a));
+  if (a.max_payload || a.sweep_domain) {
+    if (!a.constants.empty())
+      throw InputError({a.constants}, "--constants reuses the constants of one model; a sweep certifies a different one at each step");
+    return sweep(robot, gains, a);
+  }
+  const GainsVerdict o = certify_gains(robot, gains, options_of(a), reused_constants(a.constants, robot));
   const nlohmann::json j = result_json(o, gains, robot, a);
   if (!a.json_out.empty()) write_output_file(a.json_out, j.dump(2) + "\n", "JSON result");
   for (const auto& file : {a.report, a.junit})
@@ -189,6 +193,8 @@ CertifyArgs g_args;
 void add_certify_options(CLI::App* cmd) {
   cmd->add_option("--model", g_args.model, "model file (default: the gains file's `model:`)");
   add_search_options(cmd, g_args.search);
+  cmd->add_option("--constants", g_args.constants,
+                  "reuse the constants a certificate (--cert) proves for this model, each replayed instead of searched");
   cmd->add_option("--json-out", g_args.json_out, "also write the JSON result to this file");
   cmd->add_option("--cert", g_args.cert, "write a certificate that `fbverify check` replays");
   cmd->add_option("--report", g_args.report, "write a report: FILE.md (Markdown) or FILE.html (one self-contained page)");

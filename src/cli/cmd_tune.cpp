@@ -22,7 +22,7 @@ namespace fbv::cli {
 namespace {
 
 struct TuneArgs {
-  std::string model, out, cert, figures;
+  std::string model, out, cert, figures, constants;
   std::optional<double> alpha, k_I;
   double margin = 0.1;
   SearchArgs search{.time_limit = 30};
@@ -123,7 +123,8 @@ int tune_command(const TuneArgs& a) {
     throw InputError({a.model}, "the model has no passive coordinates: conditions (48)-(50) need a suspension");
   // Only what (45)-(50) read, as --certify: tuning never needs k_C, lambda_min_H, max_norm_g or k_B.
   const ConstantsReport report =
-      compute_constants(robot, constants_options(a.search, a.json), constants_the_conditions_use());
+      compute_constants(robot, constants_options(a.search, a.json), constants_the_conditions_use(),
+                        reused_constants(a.constants, robot));
   const ConditionConstants constants = condition_constants(report);
   const Tuning t = tune(constants, {a.alpha, a.k_I, a.margin});
   if (a.json)
@@ -162,6 +163,8 @@ void register_tune(CLI::App& app, CommandRunner& runner) {
                   "also write the certificate of the --out gains file, from the same constants (fbverify check replays it)");
   cmd->add_option("--figures", args.figures, "write tune-kd.svg, tune-kp.svg and their .csv data to this folder");
   add_search_options(cmd, args.search);
+  cmd->add_option("--constants", args.constants,
+                  "reuse the constants a certificate (--cert) proves for this model, each replayed instead of searched");
   cmd->add_flag("--json", args.json, "JSON output");
   cmd->callback([&runner] { runner = [] { return guarded([] { return tune_command(args); }); }; });
 }

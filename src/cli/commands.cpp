@@ -10,6 +10,7 @@
 
 #include "fbv/certify/conditions.hpp"
 #include "fbv/certify/gains.hpp"
+#include "fbv/checker/check.hpp"
 #include "fbv/exit_codes.hpp"
 #include "fbv/io/input_error.hpp"
 
@@ -117,6 +118,13 @@ RobotModel load_model(const std::filesystem::path& model_file) {
   RobotModel robot = load_robot_model(model_file, {.strict = g_strict});
   for (const auto& w : robot.warnings) std::cerr << "fbverify: warning: " << w.text() << "\n";
   return robot;
+}
+
+std::vector<CertifiedConstant> reused_constants(const std::string& file, const RobotModel& robot) {
+  if (file.empty()) return {};
+  ReusedConstants r = reuse_certified_constants(file, robot);
+  for (const auto& note : r.notes) std::cerr << "fbverify: " << note << "\n";
+  return std::move(r.constants);
 }
 
 ConstantsOptions constants_options(const SearchArgs& a, bool json) {

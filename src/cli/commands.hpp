@@ -69,6 +69,10 @@ nlohmann::json alpha_range_json(const AlphaRange& range);
 // and line first), or, with `--strict`, the first warning an InputError (exit 3).
 RobotModel load_model(const std::filesystem::path& model_file);
 
+// `--constants FILE` of --certify and tune: the constants of FILE that replay on this model
+// (reuse_certified_constants), its notes on stderr; none when `file` is empty.
+std::vector<CertifiedConstant> reused_constants(const std::string& file, const RobotModel& robot);
+
 // The model a gains file is for: `model_option` (--model) if given, else the file's `model:`.
 std::filesystem::path model_of_gains(const std::string& gains_file, const std::string& model_option);
 

@@ -123,11 +123,11 @@ const std::vector<std::string>& constant_names() {
 }
 
 ConstantsReport compute_constants(const RobotModel& robot, const ConstantsOptions& options,
-                                  const std::vector<std::string>& names) {
+                                  const std::vector<std::string>& names, const std::vector<CertifiedConstant>& proven) {
   ConstantsReport report;
   report.model = robot.name;
   for (const auto& c : robot.coordinates) report.domain.emplace_back(c.name, c.range);
-  const auto wanted = [&names](const char* name) {
+  const auto wanted = [&names](const std::string& name) {
     return names.empty() || std::find(names.begin(), names.end(), name) != names.end();
   };
   auto& out = report.constants;
@@ -141,27 +141,44 @@ ConstantsReport compute_constants(const RobotModel& robot, const ConstantsOption
                                    c.name, c.conservative()));
     out.push_back(std::move(c));
   };
-  if (wanted("lambda_max_H")) add(lambda_max_H(robot, options));
-  if (wanted("lambda_min_H")) add(lambda_min_H(robot, options));
-  if (wanted("max_norm_g")) add(max_norm_g(robot, options));
-  if (wanted("k_g")) add(k_g(robot, options));
-  if (wanted("k_C")) add(k_C(robot, options));
+  const auto proven_one = [&proven](const std::string& name) {
+    const auto it = std::find_if(proven.begin(), proven.end(), [&](const CertifiedConstant& c) { return c.name == name; });
+    return it == proven.end() ? nullptr : &*it;
+  };
+  // A wanted constant: the proven one if there is one, else the search's.
+  const auto constant = [&](const std::string& name, const auto& search) {
+    if (!wanted(name)) return;
+    if (const CertifiedConstant* c = proven_one(name)) add(*c);
+    else add(search());
+  };
+  constant("lambda_max_H", [&] { return lambda_max_H(robot, options); });
+  constant("lambda_min_H", [&] { return lambda_min_H(robot, options); });
+  constant("max_norm_g", [&] { return max_norm_g(robot, options); });
+  constant("k_g", [&] { return k_g(robot, options); });
+  constant("k_C", [&] { return k_C(robot, options); });
   if (robot.n_passive > 0) {
-    if (wanted("k_K")) add(k_K(robot, options));
-    if (wanted("k_B")) add(k_B(robot, options));
+    constant("k_K", [&] { return k_K(robot, options); });
+    constant("k_B", [&] { return k_B(robot, options); });
     const bool ball_minima = wanted("min_lambda_min_K_s") || wanted("min_lambda_min_B_s");
     if (wanted("k_x") || ball_minima) {
-      add(k_x(robot, options));
+      const CertifiedConstant* proven_k_x = proven_one("k_x");
+      add(proven_k_x ? *proven_k_x : k_x(robot, options));
       const Interval k_x_enclosure(out.back().lower, out.back().upper);
-      if (wanted("min_lambda_min_K_s")) add(min_lambda_min_K_s(robot, k_x_enclosure, options));
-      if (wanted("min_lambda_min_B_s")) add(min_lambda_min_B_s(robot, k_x_enclosure, options));
+      // Over the ball of this k_x: a proven minimum only with the k_x it was proven over.
+      const auto ball_minimum = [&](const std::string& name, const auto& search) {
+        if (!wanted(name)) return;
+        const CertifiedConstant* c = proven_k_x ? proven_one(name) : nullptr;
+        add(c ? *c : search());
+      };
+      ball_minimum("min_lambda_min_K_s", [&] { return min_lambda_min_K_s(robot, k_x_enclosure, options); });
+      ball_minimum("min_lambda_min_B_s", [&] { return min_lambda_min_B_s(robot, k_x_enclosure, options); });
     }
-    if (wanted("max_lambda_max_K_s")) add(max_lambda_max_K_s(robot, options));
-    if (wanted("max_lambda_max_B_s")) add(max_lambda_max_B_s(robot, options));
+    constant("max_lambda_max_K_s", [&] { return max_lambda_max_K_s(robot, options); });
+    constant("max_lambda_max_B_s", [&] { return max_lambda_max_B_s(robot, options); });
     for (const char* skew : {"max_skew_K_s", "max_skew_B_s"})
-      if (wanted(skew)) add(max_skew(robot, skew, options));
+      constant(skew, [&] { return max_skew(robot, skew, options); });
     for (const char* paper : {"k_K_paper", "k_B_paper"})
-      if (wanted(paper)) add(paper_slope_constant(robot, paper, options));
+      constant(paper, [&] { return paper_slope_constant(robot, paper, options); });
   }
   return report;
 }

@@ -58,6 +58,25 @@ TEST(TuneCli, CertWritesTheCertificateOfTheSuggestedGainsThatCheckReplays) {
   EXPECT_NE(alone.err.find("give --out too"), std::string::npos) << alone.err;
 }
 
+// One search, not three: --certify and tune take the certificate's constants (--constants) instead
+// of searching again. A budget of one box proves nothing, so the verdicts can only come from it.
+TEST(TuneCli, CertifyAndTuneReuseTheConstantsOfACertificate) {
+  const ScratchDir dir;
+  const auto gains = dir.path() / "gains.yaml", cert = dir.path() / "gains.cert.json", again = dir.path() / "again.cert.json";
+  ASSERT_EQ(run_fbverify(dir, "tune " + quoted(fast_planar()) + " --out " + quoted(gains) + " --cert " + quoted(cert) + kBudget).exit_code,
+            exit_code::kSuccess);
+  const std::string nothing = " --time-limit 0 --max-boxes 1 --quiet --constants " + quoted(cert);
+  const test::Run certified = run_fbverify(dir, "--certify " + quoted(gains) + nothing + " --cert " + quoted(again));
+  EXPECT_EQ(certified.exit_code, exit_code::kSuccess) << certified.out << certified.err;
+  EXPECT_NE(certified.err.find(": reused k_x, "), std::string::npos) << certified.err;
+  EXPECT_EQ(run_fbverify(dir, "check " + quoted(again)).exit_code, exit_code::kSuccess);
+  const test::Run tuned = run_fbverify(dir, "tune " + quoted(fast_planar()) + nothing);
+  EXPECT_EQ(tuned.exit_code, exit_code::kSuccess) << tuned.out << tuned.err;
+  EXPECT_NE(tuned.err.find(": reused k_x, "), std::string::npos) << tuned.err;
+  expect_bad_input(run_fbverify(dir, "--certify " + quoted(gains) + nothing + " --sweep-domain"), cert.string(),
+                   "a sweep certifies a different one");
+}
+
 // On |q_R| <= pi/2 the spring has no stiffness near the edge: K <= k for sure, no alpha exists.
 TEST(TuneCli, EmptyAlphaRangeExitsNotCertifiedAndSaysWhy) {
   const ScratchDir dir;

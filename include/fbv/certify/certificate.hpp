@@ -20,6 +20,7 @@
 
 namespace fbv {
 
+inline constexpr const char* kCertificateFormatName = "fbverify-certificate";  // its "format" field
 inline constexpr int kCertificateFormatVersion = 2;
 
 // What every certificate says it covers, and the checker requires verbatim.

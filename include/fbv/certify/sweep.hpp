@@ -23,7 +23,9 @@ struct GainsVerdict {
   Verdict verdict = Verdict::kInconclusive;
   AlphaRange alpha_range;  // (50) for the certified constants
 };
-GainsVerdict certify_gains(const RobotModel& robot, const Gains& gains, const ConstantsOptions& options);
+// `proven`: constants already proven for this robot, taken instead of searched (compute_constants).
+GainsVerdict certify_gains(const RobotModel& robot, const Gains& gains, const ConstantsOptions& options,
+                           const std::vector<CertifiedConstant>& proven = {});
 // The verdict on gains from constants already certified for the same model (tune --cert).
 GainsVerdict verdict_on_constants(ConstantsReport report, const Gains& gains);
 

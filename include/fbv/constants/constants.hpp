@@ -91,8 +91,12 @@ const std::vector<std::string>& constant_names();
 // All constants, in dependency order (k_x before the eigenvalue bounds on ||x_p|| <= k_x), or
 // only those in `names` (plus k_x when a bound over ||x_p|| <= k_x is asked for). Throws
 // InputError naming the model file when a proven bound is not finite (the model overflows).
+// `proven`: constants already proven for this robot (reuse_certified_constants), taken instead
+// of searched; a minimum over ||x_p|| <= k_x is taken only with k_x, and must have been proven
+// over the ball of that k_x's upper end.
 ConstantsReport compute_constants(const RobotModel& robot, const ConstantsOptions& options,
-                                  const std::vector<std::string>& names = {});
+                                  const std::vector<std::string>& names = {},
+                                  const std::vector<CertifiedConstant>& proven = {});
 
 // The individual constants.
 CertifiedConstant lambda_max_H(const RobotModel& robot, const ConstantsOptions& options);
