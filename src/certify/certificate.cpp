@@ -131,6 +131,12 @@ class Reader {
       if (s == to_string(t)) return t;
     fail(f.path, "expected \"holds\", \"violated\" or \"undecided\"");
   }
+  ConditionId condition_id(const Field& f) const {
+    const std::string s = text(f);
+    for (ConditionId id : kConditionIds)
+      if (s == to_string(id)) return id;
+    fail(f.path, "expected a condition of (45)-(50): \"45\", \"46\", \"46-printed\", \"47\", \"48\", \"49\" or \"50\"");
+  }
   Verdict verdict(const Field& f) const {
     const std::string s = text(f);
     for (Verdict v : {Verdict::kCertified, Verdict::kNotCertified, Verdict::kInconclusive})
@@ -224,7 +230,7 @@ class Reader {
     for (std::size_t i = 0; i < array(conditions).size(); ++i) {
       const Field e = at(conditions, i);
       keys(e, {"id", "truth", "decides", "value", "threshold", "margin"});
-      c.conditions.push_back({text(at(e, "id")), truth(at(e, "truth")), boolean(at(e, "decides")), interval(at(e, "value")),
+      c.conditions.push_back({condition_id(at(e, "id")), truth(at(e, "truth")), boolean(at(e, "decides")), interval(at(e, "value")),
                               interval(at(e, "threshold")), interval(at(e, "margin"))});
     }
     c.verdict = verdict(at(r, "verdict"));
@@ -314,7 +320,7 @@ std::string CertificateFile::to_text(const Certificate& c) {
   j["assume_integral"] = c.assume_integral;
   j["conditions"] = Json::array();
   for (const auto& r : c.conditions)
-    j["conditions"].push_back({{"id", r.id}, {"truth", to_string(r.truth)}, {"decides", r.decides},
+    j["conditions"].push_back({{"id", to_string(r.id)}, {"truth", to_string(r.truth)}, {"decides", r.decides},
                                {"value", hex_interval(r.value)}, {"threshold", hex_interval(r.threshold)},
                                {"margin", hex_interval(r.margin)}});
   j["constants"] = Json::array();

@@ -26,10 +26,10 @@ Interval smallest_eigenvalue(const IntervalMatrixX& m) {
   return Interval::raw(b.min_lower, b.min_upper);
 }
 
-ConditionResult make(std::string id, std::string statement, const Interval& value, const Interval& threshold,
+ConditionResult make(ConditionId id, std::string statement, const Interval& value, const Interval& threshold,
                      std::vector<std::string> uses) {
   ConditionResult r;
-  r.id = std::move(id);
+  r.id = id;
   r.statement = std::move(statement);
   r.uses = std::move(uses);
   r.value = value;
@@ -43,6 +43,21 @@ ConditionResult make(std::string id, std::string statement, const Interval& valu
 Interval positive_part(const Interval& x) { return Interval::raw(std::fmax(x.lower(), 0.0), std::fmax(x.upper(), 0.0)); }
 
 }  // namespace
+
+const char* to_string(ConditionId id) {
+  switch (id) {
+    case ConditionId::k45: return "45";
+    case ConditionId::k46: return "46";
+    case ConditionId::k46Printed: return "46-printed";
+    case ConditionId::k47: return "47";
+    case ConditionId::k48: return "48";
+    case ConditionId::k49: return "49";
+    case ConditionId::k50: return "50";
+  }
+  return "?";
+}
+
+bool uses_k_x(ConditionId id) { return id == ConditionId::k48 || id == ConditionId::k49 || id == ConditionId::k50; }
 
 const char* to_string(Truth t) {
   switch (t) {
@@ -160,7 +175,7 @@ std::vector<ConditionResult> evaluate_conditions(const ConditionConstants& c, co
   const Interval lam = c.lambda_max_H;
   const Interval kp = smallest_eigenvalue(g.K_P), ki = smallest_eigenvalue(g.K_I), kd = smallest_eigenvalue(g.K_D);
 
-  ConditionResult c45 = make("45", "K_P, K_I, K_D positive definite (lambda_min > 0)", min(min(kp, ki), kd), Interval(0.0), {});
+  ConditionResult c45 = make(ConditionId::k45, "K_P, K_I, K_D positive definite (lambda_min > 0)", min(min(kp, ki), kd), Interval(0.0), {});
   c45.advice = "every gain matrix must be symmetric positive definite, K_I included";
   if (!g.integral_off.empty())
     c45.advice = fmt::format("the controller clamps the integral term of {} to 0 (no `i_clamp`): it runs a PD, which (45) "
@@ -170,31 +185,31 @@ std::vector<ConditionResult> evaluate_conditions(const ConditionConstants& c, co
   out.push_back(c45);
 
   const IntervalMatrixX reduced = g.K_P - g.K_I / alpha;
-  ConditionResult c46 = make("46", "lambda_min(K_P - K_I/alpha) > alpha^2 lambda_max(H) + k_g", smallest_eigenvalue(reduced),
+  ConditionResult c46 = make(ConditionId::k46, "lambda_min(K_P - K_I/alpha) > alpha^2 lambda_max(H) + k_g", smallest_eigenvalue(reduced),
                              sqr(alpha) * lam + c.k_g, {"lambda_max_H", "k_g"});
   c46.advice = fmt::format("raise lambda_min(K_P - K_I/alpha) above {:.6g} (for K_P = p*I, K_I = i*I: p > {:.6g} + i/alpha)",
                            c46.threshold.upper(), c46.threshold.upper());
   out.push_back(c46);
 
-  ConditionResult printed = make("46-printed", "lambda_min(K_P) > alpha^2 lambda_max(H) + lambda_min(K_I)/alpha + k_g "
+  ConditionResult printed = make(ConditionId::k46Printed, "lambda_min(K_P) > alpha^2 lambda_max(H) + lambda_min(K_I)/alpha + k_g "
                                                "(as printed; valid only for K_I a multiple of I)",
                                  kp, sqr(alpha) * lam + ki / alpha + c.k_g, {"lambda_max_H", "k_g"});
   printed.decides = false;
   out.push_back(printed);
 
-  ConditionResult c47 = make("47", "lambda_min(K_D) > alpha lambda_max(H)", kd, alpha * lam, {"lambda_max_H"});
+  ConditionResult c47 = make(ConditionId::k47, "lambda_min(K_D) > alpha lambda_max(H)", kd, alpha * lam, {"lambda_max_H"});
   c47.advice = fmt::format("raise lambda_min(K_D) above {:.6g}", c47.threshold.upper());
   out.push_back(c47);
 
   const Interval k = c.k_g + c.k_K * c.k_x;
   const std::vector<std::string> suspension_uses = {"min_lambda_min_K_s", "lambda_max_H", "k_g", "k_K", "k_x"};
-  ConditionResult c48 = make("48", "min_{||x_p||<=k_x} lambda_min(K_s) > alpha^2 lambda_max(H) + k_g + k_K k_x", c.K_min,
+  ConditionResult c48 = make(ConditionId::k48, "min_{||x_p||<=k_x} lambda_min(K_s) > alpha^2 lambda_max(H) + k_g + k_K k_x", c.K_min,
                              sqr(alpha) * lam + k, suspension_uses);
   c48.advice = advice_for_48(c, alpha, k);
   out.push_back(c48);
 
   const Interval d = positive_part(c.K_min - k);
-  ConditionResult c49 = make("49", "min lambda_min(B_s) > alpha lambda_max(H) + (k_K k_x + skew)^2 / (4 alpha (K - k))", c.B_min,
+  ConditionResult c49 = make(ConditionId::k49, "min lambda_min(B_s) > alpha lambda_max(H) + (k_K k_x + skew)^2 / (4 alpha (K - k))", c.B_min,
                              alpha * lam + sqr(c.coupling(alpha)) / (Interval(4.0) * alpha * d), suspension_uses);
   for (const char* name : {"min_lambda_min_B_s", "max_skew_K_s", "max_skew_B_s"}) c49.uses.push_back(name);
   c49.advice = "a property of the suspension and alpha: choose alpha inside (50), or shrink the passive domain";
@@ -202,7 +217,7 @@ std::vector<ConditionResult> evaluate_conditions(const ConditionConstants& c, co
 
   const AlphaRange range = alpha_range(c);
   ConditionResult c50;
-  c50.id = "50";
+  c50.id = ConditionId::k50;
   c50.statement = "alpha inside the range (50)";
   c50.uses = c49.uses;
   c50.value = alpha;
@@ -217,7 +232,7 @@ std::vector<ConditionResult> evaluate_conditions(const ConditionConstants& c, co
 
   if (!c.complete)
     for (auto& r : out)
-      if ((r.id == "48" || r.id == "49" || r.id == "50") && r.truth == Truth::kHolds) {  // they use k_x
+      if (uses_k_x(r.id) && r.truth == Truth::kHolds) {
         r.truth = Truth::kUndecided;
         r.advice = "not proven: " + c.missing + " could not be certified";
       }
@@ -282,7 +297,7 @@ std::optional<double> choose_suspension_alpha(const ConditionConstants& c) {
     RoundingScope rounding;
     unit.K_P = unit.K_I = unit.K_D = IntervalMatrixX::Identity(1, 1);
   }
-  return best_alpha(c, unit, [](const ConditionResult& r) { return r.id == "48" || r.id == "49" || r.id == "50"; });
+  return best_alpha(c, unit, [](const ConditionResult& r) { return uses_k_x(r.id); });
 }
 
 AlphaOfGains alpha_of_gains(const ConditionConstants& c, const Gains& gains) {

@@ -29,7 +29,7 @@ std::string limiting_conditions(const std::vector<ConditionResult>& conditions) 
   std::string out;
   for (const auto& c : conditions)
     if (c.decides && c.truth != Truth::kHolds)
-      out += fmt::format("{}({}) {}, margin {:.4g}", out.empty() ? "" : "; ", c.id, to_string(c.truth),
+      out += fmt::format("{}({}) {}, margin {:.4g}", out.empty() ? "" : "; ", to_string(c.id), to_string(c.truth),
                          c.truth == Truth::kViolated ? c.margin.upper() : c.margin.lower());
   return out;
 }

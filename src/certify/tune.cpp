@@ -70,8 +70,8 @@ GainBounds gain_bounds(const ConditionConstants& c, const Interval& alpha, const
   g.K_I = IntervalMatrixX::Constant(1, 1, k_I);
   GainBounds b;
   for (const auto& r : evaluate_conditions(c, g, alpha)) {
-    if (r.id == "46") b.K_P = r.threshold + k_I / alpha;  // lambda_min(K_P - k_I/alpha I) = lambda_min(K_P) - k_I/alpha
-    if (r.id == "47") b.K_D = r.threshold;
+    if (r.id == ConditionId::k46) b.K_P = r.threshold + k_I / alpha;  // lambda_min(K_P - k_I/alpha I) = lambda_min(K_P) - k_I/alpha
+    if (r.id == ConditionId::k47) b.K_D = r.threshold;
   }
   return b;
 }

@@ -393,7 +393,7 @@ CheckReport check_certificate(const fs::path& file, const CheckOptions& options)
            replay.agrees(a.threshold, b.threshold) && replay.agrees(a.margin, b.margin);
   }
   std::string re_derived;
-  for (const auto& c : conditions) re_derived += fmt::format(" ({}) {};", c.id, to_string(c.truth));
+  for (const auto& c : conditions) re_derived += fmt::format(" ({}) {};", to_string(c.id), to_string(c.truth));
   replay.expect(same, "conditions re-derived:" + re_derived + (same ? "" : " the certificate claims otherwise"));
   report.verdict = verdict_of(conditions);
   replay.expect(report.verdict == cert.verdict, std::string("verdict re-derived: ") + to_string(report.verdict) +

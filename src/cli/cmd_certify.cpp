@@ -49,7 +49,7 @@ nlohmann::json result_json(const GainsVerdict& v, const Gains& gains, const Robo
   j["conditions"] = nlohmann::json::array();
   for (const auto& r : v.conditions) {
     nlohmann::json c;
-    c["id"] = r.id;
+    c["id"] = to_string(r.id);
     c["statement"] = r.statement;
     c["holds"] = r.truth == Truth::kHolds ? nlohmann::json(true) : r.truth == Truth::kViolated ? nlohmann::json(false) : nlohmann::json();
     c["truth"] = to_string(r.truth);
@@ -85,7 +85,7 @@ void print_screen(Verdict verdict, double alpha, bool chosen, const std::vector<
                            "margin", "");
   for (const auto& r : conditions) {
     const bool low_side = r.truth != Truth::kViolated;
-    std::cout << fmt::format("({:<9} {:<10} {:>14.6g} {:>14.6g} {:>14.6g}  {}\n", r.id + ")",
+    std::cout << fmt::format("({:<9} {:<10} {:>14.6g} {:>14.6g} {:>14.6g}  {}\n", std::string(to_string(r.id)) + ")",
                              r.decides ? to_string(r.truth) : "(info)", low_side ? r.value.lower() : r.value.upper(),
                              low_side ? r.threshold.upper() : r.threshold.lower(),
                              low_side ? r.margin.lower() : r.margin.upper(), r.statement);

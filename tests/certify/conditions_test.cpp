@@ -21,10 +21,10 @@ Gains scalar_gains(double p, double i, double d, int n = 3) {
   return g;
 }
 
-const ConditionResult& find(const std::vector<ConditionResult>& rs, const std::string& id) {
+const ConditionResult& find(const std::vector<ConditionResult>& rs, ConditionId id) {
   for (const auto& r : rs)
     if (r.id == id) return r;
-  throw std::out_of_range(id);
+  throw std::out_of_range(to_string(id));
 }
 
 TEST(Conditions, AlphaRangeMatchesHandComputation) {
@@ -53,8 +53,8 @@ TEST(Conditions, SkewSuspensionPartsRaiseThe49ThresholdAndNarrowThe50Range) {
   const auto with_skew = evaluate_conditions(skewed, scalar_gains(200, 10, 30), alpha);
   const double k = 13.0 + 250.0 * 0.07, kkx = 250.0 * 0.07;
   const double expected = 0.5 * 26.0 + std::pow(kkx + 3.0 + 0.5 * 2.0, 2) / (4 * 0.5 * (128.0 - k));
-  EXPECT_TRUE(find(with_skew, "49").threshold.contains(expected)) << to_string(find(with_skew, "49").threshold);
-  EXPECT_GT(find(with_skew, "49").threshold.lower(), find(plain, "49").threshold.upper());
+  EXPECT_TRUE(find(with_skew, ConditionId::k49).threshold.contains(expected)) << to_string(find(with_skew, ConditionId::k49).threshold);
+  EXPECT_GT(find(with_skew, ConditionId::k49).threshold.lower(), find(plain, ConditionId::k49).threshold.upper());
   const AlphaRange r0 = alpha_range(point_constants()), r1 = alpha_range(skewed);
   ASSERT_TRUE(r0.exists && r1.exists);
   EXPECT_GT(r1.lower.lower(), r0.lower.upper());
@@ -62,7 +62,7 @@ TEST(Conditions, SkewSuspensionPartsRaiseThe49ThresholdAndNarrowThe50Range) {
   // Every alpha the narrowed range admits satisfies (49) with its own (smaller) skew coupling.
   for (double t : {0.01, 0.5, 0.99}) {
     const double a = r1.lower.upper() + t * (r1.upper.lower() - r1.lower.upper());
-    EXPECT_EQ(find(evaluate_conditions(skewed, scalar_gains(200, 10, 30), Interval(a)), "49").truth, Truth::kHolds) << a;
+    EXPECT_EQ(find(evaluate_conditions(skewed, scalar_gains(200, 10, 30), Interval(a)), ConditionId::k49).truth, Truth::kHolds) << a;
   }
 }
 
@@ -71,8 +71,8 @@ TEST(Conditions, AlphaRangeIsEmptyWhenTheSuspensionIsTooSoft) {
   c.B_min = Interval(1.0);  // c^2 < 4b
   EXPECT_FALSE(alpha_range(c).exists);
   const auto rs = evaluate_conditions(c, scalar_gains(85, 25, 16), Interval(0.5));
-  EXPECT_EQ(find(rs, "49").truth, Truth::kViolated);
-  EXPECT_EQ(find(rs, "50").truth, Truth::kViolated);
+  EXPECT_EQ(find(rs, ConditionId::k49).truth, Truth::kViolated);
+  EXPECT_EQ(find(rs, ConditionId::k50).truth, Truth::kViolated);
   EXPECT_EQ(verdict_of(rs), Verdict::kNotCertified);
 }
 
@@ -83,9 +83,9 @@ std::string advice_48(double k_min, double alpha) {
   ConditionConstants c = point_constants();
   c.K_min = Interval(k_min);
   const auto rs = evaluate_conditions(c, scalar_gains(400, 1, 100), Interval(alpha));
-  EXPECT_EQ(find(rs, "48").truth, Truth::kViolated);
+  EXPECT_EQ(find(rs, ConditionId::k48).truth, Truth::kViolated);
   EXPECT_EQ(verdict_of(rs), Verdict::kNotCertified);
-  const std::string advice = find(rs, "48").advice;
+  const std::string advice = find(rs, ConditionId::k48).advice;
   EXPECT_EQ(advice.find("budget"), std::string::npos) << advice;
   EXPECT_EQ(advice.find("widen"), std::string::npos) << advice;
   return advice;
@@ -124,35 +124,35 @@ TEST(Conditions, Advice48WhenTheEnclosuresStraddleTheBranchesNamesBothRemedies) 
   ConditionConstants c = point_constants();
   c.K_min = Interval(19.0, 20.0);  // straddles alpha^2 lambda + k_g = 19.5
   const auto rs = evaluate_conditions(c, scalar_gains(400, 1, 100), Interval(0.5));
-  EXPECT_EQ(find(rs, "48").truth, Truth::kViolated);
-  EXPECT_EQ(find(rs, "48").advice, "a property of the suspension and alpha: lower alpha, or shrink the passive domain (smaller k_K, k_x)");
+  EXPECT_EQ(find(rs, ConditionId::k48).truth, Truth::kViolated);
+  EXPECT_EQ(find(rs, ConditionId::k48).advice, "a property of the suspension and alpha: lower alpha, or shrink the passive domain (smaller k_K, k_x)");
 }
 
 // Condition (46): lambda_min(K_P - K_I/alpha) > alpha^2 lambda + k_g = 6.5 + 13 = 19.5 at alpha = 0.5.
 TEST(Conditions, GainJustAboveOrBelowThe46ThresholdFlipsIt) {
   const ConditionConstants c = point_constants();
   const double threshold = 0.25 * 26.0 + 13.0 + 25.0 / 0.5;  // K_P threshold for K_I = 25
-  EXPECT_EQ(find(evaluate_conditions(c, scalar_gains(threshold + 1e-9, 25, 16), Interval(0.5)), "46").truth, Truth::kHolds);
-  EXPECT_EQ(find(evaluate_conditions(c, scalar_gains(threshold - 1e-9, 25, 16), Interval(0.5)), "46").truth, Truth::kViolated);
+  EXPECT_EQ(find(evaluate_conditions(c, scalar_gains(threshold + 1e-9, 25, 16), Interval(0.5)), ConditionId::k46).truth, Truth::kHolds);
+  EXPECT_EQ(find(evaluate_conditions(c, scalar_gains(threshold - 1e-9, 25, 16), Interval(0.5)), ConditionId::k46).truth, Truth::kViolated);
 }
 
 TEST(Conditions, GainJustAboveOrBelowThe47ThresholdFlipsIt) {
   const ConditionConstants c = point_constants();
-  EXPECT_EQ(find(evaluate_conditions(c, scalar_gains(85, 25, 13.0 + 1e-9), Interval(0.5)), "47").truth, Truth::kHolds);
-  EXPECT_EQ(find(evaluate_conditions(c, scalar_gains(85, 25, 13.0 - 1e-9), Interval(0.5)), "47").truth, Truth::kViolated);
+  EXPECT_EQ(find(evaluate_conditions(c, scalar_gains(85, 25, 13.0 + 1e-9), Interval(0.5)), ConditionId::k47).truth, Truth::kHolds);
+  EXPECT_EQ(find(evaluate_conditions(c, scalar_gains(85, 25, 13.0 - 1e-9), Interval(0.5)), ConditionId::k47).truth, Truth::kViolated);
 }
 
 TEST(Conditions, WideEnclosuresLeaveConditionsUndecidedNeverHolding) {
   ConditionConstants c = point_constants();
   c.k_g = Interval(5.0, 40.0);  // the truth could be on either side of the (46) threshold
   const auto rs = evaluate_conditions(c, scalar_gains(0.25 * 26 + 20 + 50, 25, 16), Interval(0.5));
-  EXPECT_EQ(find(rs, "46").truth, Truth::kUndecided);
+  EXPECT_EQ(find(rs, ConditionId::k46).truth, Truth::kUndecided);
   EXPECT_EQ(verdict_of(rs), Verdict::kInconclusive);
 }
 
 TEST(Conditions, NonPositiveDefiniteIntegralGainViolates45) {
   const auto rs = evaluate_conditions(point_constants(), scalar_gains(85, 0, 16), Interval(0.5));
-  EXPECT_EQ(find(rs, "45").truth, Truth::kViolated);
+  EXPECT_EQ(find(rs, ConditionId::k45).truth, Truth::kViolated);
 }
 
 // A ROS file without `i_clamp` runs a PD: the verdict is not certified under (45), and the
@@ -161,16 +161,16 @@ TEST(Conditions, ClampedIntegralIsNotCertifiedUnder45WithTheClampAsReason) {
   Gains pd = scalar_gains(85, 0, 16);
   pd.integral_off = {"Joint_1", "Joint_2", "Joint_3"};
   const auto rs = evaluate_conditions(point_constants(), pd, Interval(0.5));
-  EXPECT_EQ(find(rs, "45").truth, Truth::kViolated);
+  EXPECT_EQ(find(rs, ConditionId::k45).truth, Truth::kViolated);
   EXPECT_EQ(verdict_of(rs), Verdict::kNotCertified);
-  EXPECT_NE(find(rs, "45").advice.find("clamps the integral term of Joint_1, Joint_2, Joint_3 to 0"), std::string::npos)
-      << find(rs, "45").advice;
-  EXPECT_NE(find(rs, "45").advice.find("--assume-integral"), std::string::npos);
+  EXPECT_NE(find(rs, ConditionId::k45).advice.find("clamps the integral term of Joint_1, Joint_2, Joint_3 to 0"), std::string::npos)
+      << find(rs, ConditionId::k45).advice;
+  EXPECT_NE(find(rs, ConditionId::k45).advice.find("--assume-integral"), std::string::npos);
 }
 
 TEST(Conditions, PrintedForm46IsReportedButDoesNotDecide) {
   const auto rs = evaluate_conditions(point_constants(), scalar_gains(85, 25, 16), Interval(0.5));
-  EXPECT_FALSE(find(rs, "46-printed").decides);
+  EXPECT_FALSE(find(rs, ConditionId::k46Printed).decides);
   EXPECT_EQ(verdict_of(rs), Verdict::kCertified);
 }
 
@@ -179,7 +179,7 @@ TEST(Conditions, UnprovenKxMakesSuspensionConditionsUndecided) {
   c.complete = false;
   c.missing = "k_x";
   const auto rs = evaluate_conditions(c, scalar_gains(85, 25, 16), Interval(0.5));
-  EXPECT_EQ(find(rs, "48").truth, Truth::kUndecided);
+  EXPECT_EQ(find(rs, ConditionId::k48).truth, Truth::kUndecided);
   EXPECT_EQ(verdict_of(rs), Verdict::kInconclusive);
 }
 
@@ -206,7 +206,7 @@ TEST(Conditions, ChosenAlphaLiesInsideTheProvenRange) {
     EXPECT_TRUE(alpha.chosen);
     EXPECT_GT(alpha.alpha, range.lower.upper()) << alpha.alpha;
     EXPECT_LT(alpha.alpha, range.upper.lower()) << alpha.alpha;
-    EXPECT_EQ(find(evaluate_conditions(c, g, alpha.enclosure), "50").truth, Truth::kHolds) << alpha.alpha;
+    EXPECT_EQ(find(evaluate_conditions(c, g, alpha.enclosure), ConditionId::k50).truth, Truth::kHolds) << alpha.alpha;
   }
   const auto suspension_alpha = choose_suspension_alpha(c);
   ASSERT_TRUE(suspension_alpha);

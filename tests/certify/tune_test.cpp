@@ -26,10 +26,10 @@ Gains scalar_gains(const Interval& p, const Interval& i, const Interval& d) {
 
 Gains suggested_gains(const Tuning& t) { return scalar_gains(t.K_P.value, t.k_I.value, t.K_D.value); }
 
-Truth truth_of(const std::vector<ConditionResult>& rs, const std::string& id) {
+Truth truth_of(const std::vector<ConditionResult>& rs, ConditionId id) {
   for (const auto& r : rs)
     if (r.id == id) return r.truth;
-  throw std::out_of_range(id);
+  throw std::out_of_range(to_string(id));
 }
 
 TEST(Decimals, AtLeastIsTheSmallestThreeDigitDecimalAbove) {
@@ -69,13 +69,13 @@ TEST(Tune, BoundsFlipTheConditions46And47) {
       const double eps = 1e-9;
       const auto above = evaluate_conditions(
           c, scalar_gains(Interval(b.K_P.upper() * (1 + eps)), k_I, Interval(b.K_D.upper() * (1 + eps))), alpha);
-      EXPECT_EQ(truth_of(above, "46"), Truth::kHolds);
-      EXPECT_EQ(truth_of(above, "47"), Truth::kHolds);
+      EXPECT_EQ(truth_of(above, ConditionId::k46), Truth::kHolds);
+      EXPECT_EQ(truth_of(above, ConditionId::k47), Truth::kHolds);
       const auto below = evaluate_conditions(
           c, scalar_gains(Interval(b.K_P.upper() * (1 - eps)), k_I, Interval(b.K_D.upper() * (1 - eps))), alpha);
-      for (const char* id : {"46", "47"}) {
-        EXPECT_NE(truth_of(below, id), Truth::kHolds) << id;
-        if (exact) { EXPECT_EQ(truth_of(below, id), Truth::kViolated) << id; }
+      for (ConditionId id : {ConditionId::k46, ConditionId::k47}) {
+        EXPECT_NE(truth_of(below, id), Truth::kHolds) << to_string(id);
+        if (exact) { EXPECT_EQ(truth_of(below, id), Truth::kViolated) << to_string(id); }
       }
     }
   }

@@ -37,7 +37,7 @@ struct CertificateConstant {
 };
 
 struct CertificateCondition {
-  std::string id;
+  ConditionId id = ConditionId::k45;
   Truth truth = Truth::kUndecided;
   bool decides = true;
   Interval value, threshold, margin;

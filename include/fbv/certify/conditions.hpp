@@ -18,8 +18,18 @@ namespace fbv {
 enum class Truth { kHolds, kViolated, kUndecided };
 const char* to_string(Truth t);
 
+// The conditions, in the order evaluate_conditions reports them. to_string gives the paper's
+// number, as every output writes it; k46Printed is (46) as printed, reported beside the sound
+// form and never deciding.
+enum class ConditionId { k45, k46, k46Printed, k47, k48, k49, k50 };
+inline constexpr ConditionId kConditionIds[] = {ConditionId::k45, ConditionId::k46, ConditionId::k46Printed, ConditionId::k47,
+                                                ConditionId::k48, ConditionId::k49, ConditionId::k50};
+const char* to_string(ConditionId id);  // "45", "46", "46-printed", "47", ..., "50"
+// (48)-(50): the conditions that use k_x (the minima over ||x_p|| <= k_x, k_K k_x).
+bool uses_k_x(ConditionId id);
+
 struct ConditionResult {
-  std::string id;           // "45", "46", "46-printed", "47", "48", "49", "50"
+  ConditionId id = ConditionId::k45;
   std::string statement;    // the inequality, in words
   Interval value, threshold, margin;  // value > threshold; margin = value - threshold
   Truth truth = Truth::kUndecided;
@@ -27,6 +37,14 @@ struct ConditionResult {
   std::string advice;       // what to change when it does not hold
   std::vector<std::string> uses;  // the constants it depends on: what to tighten when undecided
 };
+
+// The coefficient of ||xd_p|| ||x~_p|| in V-dot: k_K k_x of (26) plus ||alpha B_skew - K_skew||,
+// the cross term of non-symmetric suspension matrices that (26) omits. The one formula the
+// conditions (in intervals) and the region estimate (in any scalar) share.
+template <class S>
+S suspension_coupling(const S& k_K, const S& k_x, const S& skew_K, const S& skew_B, const S& alpha) {
+  return k_K * k_x + skew_K + alpha * skew_B;
+}
 
 // Enclosures of the constants the conditions use, with the sides that are provable: the
 // supremum-type constants are [witness value, proven bound]; the infima over ||x_p|| <= k_x
@@ -36,9 +54,7 @@ struct ConditionConstants {
   Interval lambda_max_H, k_g, k_K, k_x, K_min, B_min;
   // max ||skew part|| of K_s and B_s over the passive domain (0 for symmetric suspensions).
   Interval skew_K{0.0}, skew_B{0.0};
-  // The coefficient of ||xd_p|| ||x~_p|| in V-dot: k_K k_x of (26) plus ||alpha B_skew - K_skew||,
-  // the cross term of non-symmetric suspension matrices (26) omits.
-  Interval coupling(const Interval& alpha) const { return k_K * k_x + skew_K + alpha * skew_B; }
+  Interval coupling(const Interval& alpha) const { return suspension_coupling(k_K, k_x, skew_K, skew_B, alpha); }
   bool complete = true;     // false when a constant is not proven (e.g. k_x): all undecided
   std::string missing;
 };

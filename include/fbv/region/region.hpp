@@ -53,11 +53,9 @@ struct RegionConstants {
   double max_norm_g = 0;  // max over D of ||g(x)|| >= max ||g(x_d)||
   double k_g = 0, k_C = 0, k_K = 0, k_B = 0, k_x = 0;
   double skew_K = 0, skew_B = 0;  // max ||skew part|| of K_s, B_s
-  // The coefficient of ||xd_p|| ||x~_p|| in V-dot, as ConditionConstants::coupling: k_K k_x
-  // plus the skew parts' cross term skew_K + alpha skew_B.
   template <class S>
-  S coupling(const S& a) const {
-    return S(k_K) * S(k_x) + S(skew_K) + a * S(skew_B);
+  S coupling(const S& a) const {  // suspension_coupling
+    return suspension_coupling(S(k_K), S(k_x), S(skew_K), S(skew_B), a);
   }
   std::vector<SuspensionFloor> floors;  // increasing radius, the first >= k_x
   // The largest ||x~_p|| keeping x_p* + x~_p in the passive box (min half-width - k_x), and the
