@@ -32,6 +32,9 @@ namespace fs = std::filesystem;
 // reproduce the search bit for bit.
 constexpr double kExactRelativeSlack = 1e-12;
 
+// The minima over ||x_p|| <= k_x: replayed over the ball of the re-derived k_x.
+bool over_the_k_x_ball(const std::string& name) { return name == "min_lambda_min_K_s" || name == "min_lambda_min_B_s"; }
+
 bool same_interval(const Interval& a, const Interval& b) { return a.lower() == b.lower() && a.upper() == b.upper(); }
 
 class Replay {
@@ -153,7 +156,7 @@ class Replay {
       return std::nullopt;
     const bool agree = agrees(c.lower, e.lower) && agrees(c.upper, e.upper);
     c.valid = name != "k_x" || !equilibria_may_reach_passive_boundary(robot, e.cover);
-    const bool ball = name == "min_lambda_min_K_s" || name == "min_lambda_min_B_s";
+    const bool ball = over_the_k_x_ball(name);
     std::string line = fmt::format("{}: {} over its {} coordinates{}; {} leaves partition the domain; re-derived [{:.{}g}, {:.{}g}]{}",
                                    name, sense, p.coordinates.size(),
                                    ball ? fmt::format(" with ||x_p|| <= {:.17g}", ball_radius_) : std::string(), leaves.size(),
@@ -288,7 +291,7 @@ ReusedConstants reuse_certified_constants(const fs::path& file, const RobotModel
   std::stable_partition(order.begin(), order.end(), [](const std::string& n) { return n == "k_x"; });
   for (const std::string& name : order) {
     const auto entry = std::find_if(cert.constants.begin(), cert.constants.end(), [&](const auto& e) { return e.name == name; });
-    const bool ball = name == "min_lambda_min_K_s" || name == "min_lambda_min_B_s";
+    const bool ball = over_the_k_x_ball(name);
     std::optional<CertifiedConstant> c;
     const std::size_t failed_before = report.failed.size();
     if (entry != cert.constants.end() && (!ball || have_k_x))
@@ -368,7 +371,7 @@ CheckReport check_certificate(const fs::path& file, const CheckOptions& options)
   std::stable_partition(entries.begin(), entries.end(), [](const auto* e) { return e->name == "k_x"; });
   ConstantsReport constants;
   for (const CertificateConstant* e : entries) {
-    const bool ball = e->name == "min_lambda_min_K_s" || e->name == "min_lambda_min_B_s";
+    const bool ball = over_the_k_x_ball(e->name);
     const ConstantProblem problem = constant_problem(*robot, e->name, ball ? replay.ball_radius_ : 0.0);
     const auto c = replay.constant(*robot, *e, problem);
     if (!c) {

@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -13,17 +12,13 @@
 #include "fbv/certify/sweep.hpp"
 #include "fbv/checker/check.hpp"
 #include "fbv/io/input_error.hpp"
+#include "model/test_models.hpp"
 
 namespace fbv {
 namespace {
 
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
-
-fs::path source_dir() {
-  const char* env = std::getenv("FBV_SOURCE_DIR");
-  return env ? fs::path(env) : fs::path(__FILE__).parent_path().parent_path().parent_path();
-}
 
 std::vector<std::string> names_of(const std::vector<CertifiedConstant>& constants) {
   std::vector<std::string> names;
@@ -36,7 +31,7 @@ class Reuse : public ::testing::Test {
   static void SetUpTestSuite() {
     dir_ = fs::temp_directory_path() / ("fbv_reuse_test_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
-    fs::copy(source_dir() / "models/planar", dir_);
+    fs::copy(test::shipped_model("planar"), dir_);
     robot_ = new RobotModel(load_robot_model(dir_ / "model-pitch-1.4.yaml"));
     const Gains gains = load_gains(dir_ / "gains-paper-tuned.yaml", *robot_);
     ConstantsOptions o;
