@@ -7,6 +7,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 #include <set>
 #include <sstream>
 #include <string_view>
@@ -69,6 +70,40 @@ bool declaration_reads_alike(std::string_view decl) {
     if (k > 0 && decl[k - 1] == '=') return false;
   }
   return true;
+}
+
+// TinyXML reads a file that has an XML declaration or a byte-order mark as UTF-8, and steps over
+// each character by the length its first byte announces, without looking at the bytes it steps
+// over. A sequence cut short therefore takes the NUL at the end of the text (TinyXML then reads
+// past the buffer) or a following '<' with it: "<a>\xe8</a><a>" nests the second <a> inside the
+// first, so the shape scan, which saw it closed, would let unbounded nesting through. Valid
+// UTF-8 (RFC 3629: shortest forms, no surrogates, at most U+10FFFF) without NUL bytes keeps both
+// readings in step. XML's default encoding is UTF-8, and an ASCII file is UTF-8.
+void check_utf8_text(std::string_view text, const std::string& file) {
+  const auto byte = [&](std::size_t at) { return static_cast<unsigned char>(text[at]); };
+  for (std::size_t i = 0; i < text.size();) {
+    const unsigned char lead = byte(i);
+    if (lead == 0)
+      throw InputError({file, line_at(text, i)}, "a NUL byte: a URDF is a text file; this one is binary or corrupted");
+    const std::size_t length = lead < 0x80 ? 1 : lead >= 0xC2 && lead <= 0xDF ? 2 : lead >= 0xE0 && lead <= 0xEF ? 3
+                               : lead >= 0xF0 && lead <= 0xF4                  ? 4
+                                                                               : 0;
+    // The second byte's range excludes overlong forms (E0, F0), surrogates (ED) and code points
+    // above U+10FFFF (F4); the others are continuation bytes 80-BF.
+    const unsigned char low = lead == 0xE0 ? 0xA0 : lead == 0xF0 ? 0x90 : 0x80;
+    const unsigned char high = lead == 0xED ? 0x9F : lead == 0xF4 ? 0x8F : 0xBF;
+    bool valid = length > 0 && i + length <= text.size();
+    for (std::size_t k = 1; valid && k < length; ++k)
+      valid = byte(i + k) >= (k == 1 ? low : 0x80) && byte(i + k) <= (k == 1 ? high : 0xBF);
+    if (!valid) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02X", lead);
+      throw InputError({file, line_at(text, i)}, std::string("byte ") + hex +
+                                                     " does not start a valid UTF-8 character: save the URDF as UTF-8 "
+                                                     "(XML's default encoding; an ASCII file is UTF-8)");
+    }
+    i += length;
+  }
 }
 
 void check_xml_shape(std::string_view text, const std::string& file) {
@@ -358,6 +393,7 @@ UrdfRobot read_urdf(const std::filesystem::path& file) {
   RoundingScope rounding;
   const XmlContext ctx{file.string()};
   const std::string text = read_text(file);
+  check_utf8_text(text, file.string());
   check_xml_shape(text, file.string());
   TiXmlDocument doc;
   doc.Parse(text.c_str());

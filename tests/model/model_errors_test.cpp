@@ -301,6 +301,23 @@ TEST(ModelErrors, XmlNestedOrWideBeyondAUrdf) {
   expect_urdf_error("<?xml version=\"1.0\"?>", "<?xml version=\">\"?>", "<?xml", "malformed XML declaration");
 }
 
+// TinyXML steps over a UTF-8 character by the length its first byte announces: a cut-short one
+// swallowed a following "</" (nesting that the shape scan saw closed: this pattern overflowed the
+// stack) or the NUL that ends the text (a read past the buffer, found by fuzz_urdf).
+TEST(ModelErrors, TextThatIsNotUtf8) {
+  std::string swallowed = "<a>";
+  for (int k = 0; k < 60000; ++k) swallowed += "\xe8</a><a>";
+  expect_urdf_error("</robot>", swallowed + "</a>\n</robot>", "\xe8", "byte 0xE8 does not start a valid UTF-8 character");
+  expect_urdf_error("</robot>", "</robot>\n\xe8", "\xe8", "byte 0xE8 does not start a valid UTF-8 character");
+  for (const char* invalid : {"\xc0\xaf", "\xe0\x80\xaf", "\xed\xa0\x80", "\xf4\x90\x80\x80", "\xf5\x80\x80\x80", "\xbf"})
+    expect_urdf_error("</robot>", std::string("<!-- ") + invalid + " -->\n</robot>", invalid, "does not start a valid UTF-8");
+  expect_urdf_error("</robot>", std::string("<!-- ") + '\0' + " -->\n</robot>", "<!--", "a NUL byte");
+  // Every valid length loads: 2 (e-acute), 3 (euro sign), 4 (U+1F916), and the byte-order mark.
+  const ScratchDir dir;
+  const std::string text = "\xef\xbb\xbf" + replaced(std::string(kTinyUrdf), "</robot>", "<!-- \xc3\xa9 \xe2\x82\xac \xf0\x9f\xa4\x96 -->\n</robot>");
+  EXPECT_NO_THROW(load_robot_model(write_tiny_model(dir, kTinyModel, text)));
+}
+
 // Issue 19 #3: the loader recursed once per link (a 60,000-link chain overflowed the stack).
 TEST(ModelErrors, LongChainsOfFixedJoints) {
   const auto chain = [](int links, bool masses) {
