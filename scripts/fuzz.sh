@@ -7,7 +7,11 @@
 # fbv::InputError stops that harness, writes the input to BUILD/fuzz-crashes/ and fails
 # the script; the other harnesses still run. Usage: scripts/fuzz.sh [SECONDS] [NAME...]
 # Environment: BUILD_DIR, a build directory already configured with FBV_FUZZ (the sanitizer
-# job's build-asan/); unset, build-fuzz/ is configured here.
+# job's build-asan/); unset, build-fuzz/ is configured here. FUZZ_SEED and FUZZ_RUNS (inputs per
+# harness, SECONDS then only caps the time) make a run repeatable: the same seed, corpus and
+# count try the same inputs on any machine (address randomisation off, below), so a failure on CI
+# reproduces here. Unset, libFuzzer
+# picks a new seed each run, which is what exploring for new bugs wants.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
@@ -18,6 +22,14 @@ if [ -z "${BUILD_DIR:-}" ]; then
     -DFBV_BUILD_TESTS=OFF -DFBV_BUILD_BENCHMARKS=OFF >/dev/null
 fi
 cmake --build "$BUILD_DIR" -j"$(nproc)" --target fuzzers
+# Absolute paths: a harness makes its scratch folder the working folder (tests/fuzz/fuzz_inputs.hpp).
+BUILD_DIR=$(realpath "$BUILD_DIR")
+root=$PWD
+# A repeatable run also needs the same addresses: libFuzzer traces comparisons, some of them
+# between pointers, so with address randomisation the same seed tried different inputs from its
+# first mutation on. setarch -R turns it off where the machine allows it.
+fixed_layout=()
+if [ -n "${FUZZ_SEED:-}" ] && setarch "$(uname -m)" -R true 2>/dev/null; then fixed_layout=(setarch "$(uname -m)" -R); fi
 names=("$@")
 if [ ${#names[@]} -eq 0 ]; then
   for binary in "$BUILD_DIR"/tests/fuzz/fuzz_*; do
@@ -29,10 +41,12 @@ mkdir -p "$BUILD_DIR"/fuzz-crashes
 fuzz_one() {
   local name=$1 status=FAILED
   mkdir -p "$BUILD_DIR/fuzz-corpus/$name"
-  local dictionary=()
-  if [ -f "tests/fuzz/$name.dict" ]; then dictionary=(-dict="tests/fuzz/$name.dict"); fi
-  if "$BUILD_DIR"/tests/fuzz/fuzz_"$name" "$BUILD_DIR/fuzz-corpus/$name" "$BUILD_DIR/fuzz-seeds/$name" \
-       "tests/fuzz/seeds/$name" "${dictionary[@]}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 \
+  local options=()
+  if [ -f "tests/fuzz/$name.dict" ]; then options+=(-dict="$root/tests/fuzz/$name.dict"); fi
+  if [ -n "${FUZZ_SEED:-}" ]; then options+=(-seed="$FUZZ_SEED"); fi
+  if [ -n "${FUZZ_RUNS:-}" ]; then options+=(-runs="$FUZZ_RUNS" -reload=0); fi
+  if "${fixed_layout[@]}" "$BUILD_DIR"/tests/fuzz/fuzz_"$name" "$BUILD_DIR/fuzz-corpus/$name" "$BUILD_DIR/fuzz-seeds/$name" \
+       "$root/tests/fuzz/seeds/$name" "${options[@]}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 \
        -artifact_prefix="$BUILD_DIR/fuzz-crashes/$name-" -print_final_stats=1 >"$BUILD_DIR/fuzz-$name.log" 2>&1; then
     status=ok
   fi

@@ -3,9 +3,12 @@
 # UndefinedBehaviorSanitizer (FBV_FUZZ, which implies FBV_SANITIZE; build-asan/, the Release FP
 # flags) on the code that reads input: the model tests, the gains tests, the CLI's bad-input
 # tests, every fuzz corpus replayed through the harnesses, and the corpora through the CLI. Then
-# each libFuzzer harness runs for FUZZ_SECONDS (default 60; 0 skips) from the same build
-# (scripts/fuzz.sh): a crash, a sanitizer report or an exception other than fbv::InputError
-# fails the job. The suites that are not about
+# each libFuzzer harness tries FUZZ_RUNS new inputs (default 20000) from seed FUZZ_SEED (default
+# 1), within FUZZ_SECONDS (default 300; 0 skips), from the same build (scripts/fuzz.sh): a crash,
+# a sanitizer report or an exception other than fbv::InputError fails the job. A fixed seed and
+# count make the gate repeatable: a clean-clone run here tries what CI will try (with a new seed
+# each run, CI once tried an input no run here had, and found a TinyXML over-read). Searching for
+# new bugs is scripts/fuzz.sh's default, a new seed each run. The suites that are not about
 # input (dynamics, constants, simulation, ...) are not built, nor the checker's: replaying a
 # certificate re-evaluates every box of its covers, 500 s a test under ASan.
 set -euo pipefail
@@ -26,6 +29,6 @@ tests=(
 regex=$(IFS='|'; echo "${tests[*]}")
 # -fno-sanitize-recover=undefined and ASan's defaults make the first report fail its test.
 UBSAN_OPTIONS=print_stacktrace=1 ctest --test-dir build-asan -R "$regex" --output-on-failure -j"$(nproc)" --timeout 1800
-if [ "${FUZZ_SECONDS:-60}" != 0 ]; then
-  BUILD_DIR=build-asan bash scripts/fuzz.sh "${FUZZ_SECONDS:-60}"
+if [ "${FUZZ_SECONDS:-300}" != 0 ]; then
+  BUILD_DIR=build-asan FUZZ_SEED="${FUZZ_SEED:-1}" FUZZ_RUNS="${FUZZ_RUNS:-20000}" bash scripts/fuzz.sh "${FUZZ_SECONDS:-300}"
 fi

@@ -25,11 +25,15 @@ inline std::filesystem::path source_dir() {
   return FBV_FUZZ_SOURCE_DIR;
 }
 
-// A fresh folder under the temp dir (left behind: a harness runs until the process ends).
+// A fresh folder under the temp dir (left behind: a harness runs until the process ends), made
+// the working folder and returned as ".": the paths a harness passes, which error messages
+// quote, are then the same in every run. With the folder's random name in them, libFuzzer's
+// comparison tracing saw different bytes in each run, and one seed tried different inputs.
 inline std::filesystem::path scratch_folder() {
   std::string pattern = (std::filesystem::temp_directory_path() / "fbv-fuzz-XXXXXX").string();
   if (!mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed for " + pattern);
-  return pattern;
+  std::filesystem::current_path(pattern);
+  return ".";
 }
 
 // Copies the URDFs and the suspension file of models/ into `dir`, so that a model file written

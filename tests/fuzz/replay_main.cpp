@@ -14,12 +14,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
 int main(int argc, char** argv) {
   std::vector<std::filesystem::path> inputs;
+  // Absolute: a harness makes its scratch folder the working folder at its first input.
   for (int k = 1; k < argc; ++k) {
-    if (std::filesystem::is_directory(argv[k])) {
-      for (const auto& entry : std::filesystem::directory_iterator(argv[k]))
+    const std::filesystem::path arg = std::filesystem::absolute(argv[k]);
+    if (std::filesystem::is_directory(arg)) {
+      for (const auto& entry : std::filesystem::directory_iterator(arg))
         if (entry.is_regular_file()) inputs.push_back(entry.path());
     } else {
-      inputs.emplace_back(argv[k]);
+      inputs.push_back(arg);
     }
   }
   std::sort(inputs.begin(), inputs.end());
