@@ -14,7 +14,7 @@
 #include <set>
 #include <string_view>
 
-#include "fbv/io/yaml_input.hpp"
+#include "fbv/model/yaml_input.hpp"
 #include "fbv/linalg/symmetric_eigen_bounds.hpp"
 
 namespace fbv {

@@ -12,7 +12,7 @@
 #include "fbv/certify/conditions.hpp"
 #include "fbv/certify/sweep.hpp"
 #include "fbv/exit_codes.hpp"
-#include "fbv/io/constants_json.hpp"
+#include "fbv/constants/constants_json.hpp"
 #include "fbv/io/input_error.hpp"
 #include "fbv/io/output_file.hpp"
 #include "fbv/report/report.hpp"

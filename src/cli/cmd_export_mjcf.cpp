@@ -5,7 +5,7 @@
 #include "cli/commands.hpp"
 #include "fbv/exit_codes.hpp"
 #include "fbv/io/input_error.hpp"
-#include "fbv/io/mjcf_export.hpp"
+#include "fbv/simulate/mjcf_export.hpp"
 #include "fbv/io/output_file.hpp"
 
 namespace fbv::cli {

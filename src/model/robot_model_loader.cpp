@@ -13,7 +13,7 @@
 #include "fbv/linalg/symmetric_eigen_bounds.hpp"
 #include "fbv/model/robot_model.hpp"
 #include "fbv/model/urdf_reader.hpp"
-#include "fbv/io/yaml_input.hpp"
+#include "fbv/model/yaml_input.hpp"
 
 namespace fbv {
 namespace {

@@ -4,7 +4,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "fbv/io/mjcf_export.hpp"
+#include "fbv/simulate/mjcf_export.hpp"
 
 namespace fbv {
 namespace {

@@ -10,7 +10,7 @@
 #include "fbv/dynamics/coriolis.hpp"
 #include "fbv/dynamics/crba.hpp"
 #include "fbv/dynamics/gravity.hpp"
-#include "fbv/io/mjcf_export.hpp"
+#include "fbv/simulate/mjcf_export.hpp"
 #include "fbv/simulate/mujoco_model.hpp"
 #include "test_models.hpp"
 

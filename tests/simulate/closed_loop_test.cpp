@@ -10,7 +10,7 @@
 
 #include "fbv/certify/gains.hpp"
 #include "fbv/dynamics/robot_quantities.hpp"
-#include "fbv/io/mjcf_export.hpp"
+#include "fbv/simulate/mjcf_export.hpp"
 #include "fbv/simulate/experiment.hpp"
 #include "model/test_models.hpp"
 

@@ -1,4 +1,4 @@
-// A robot model loaded in MuJoCo from fbverify's MJCF export (fbv/io/mjcf_export.hpp): the
+// A robot model loaded in MuJoCo from fbverify's MJCF export (fbv/simulate/mjcf_export.hpp): the
 // independent engine that the closed-loop simulation steps and that tests use as an oracle of
 // H and C(x,xd)xd + g. Coordinates are fbverify's (x in model order); the map to MuJoCo's dofs
 // is by joint name. The mjModel is read-only after loading, so one MujocoModel serves several

@@ -1,4 +1,4 @@
-#include "fbv/io/constants_json.hpp"
+#include "fbv/constants/constants_json.hpp"
 
 namespace fbv {
 

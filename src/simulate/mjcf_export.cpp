@@ -1,4 +1,4 @@
-#include "fbv/io/mjcf_export.hpp"
+#include "fbv/simulate/mjcf_export.hpp"
 
 #include <fmt/format.h>
 

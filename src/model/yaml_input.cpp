@@ -1,4 +1,4 @@
-#include "fbv/io/yaml_input.hpp"
+#include "fbv/model/yaml_input.hpp"
 
 #include <cctype>
 #include <fstream>

@@ -1,1 +1,0 @@
-// Keeps the fbv library non-empty while its layers are added.
