@@ -58,26 +58,30 @@ configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/fbv/ve
 
 # The trusted core: interval type, rigorous elementary functions. Kept as its own library so
 # that what must be audited is visible in the build.
-file(GLOB FBV_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
-add_library(fbv_core STATIC ${FBV_CORE_SOURCES})
-target_include_directories(fbv_core PUBLIC
-  ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(fbv_core PUBLIC Eigen3::Eigen Boost::headers)
-
-# Everything above the core: models, dynamics, constants, certification. One folder per layer.
-file(GLOB FBV_SOURCES CONFIGURE_DEPENDS
-  src/io/*.cpp src/model/*.cpp src/dynamics/*.cpp src/linalg/*.cpp src/bnb/*.cpp src/constants/*.cpp src/certify/*.cpp src/checker/*.cpp
-  src/report/*.cpp src/region/*.cpp src/simulate/*.cpp)
-add_library(fbv STATIC ${FBV_SOURCES} src/empty.cpp)
-target_include_directories(fbv PUBLIC ${urdfdom_INCLUDE_DIRS})
+include(Layers)
 find_library(TINYXML_LIBRARY tinyxml REQUIRED)
-target_link_libraries(fbv PUBLIC fbv_core TBB::tbb yaml-cpp ${urdfdom_LIBRARIES} ${TINYXML_LIBRARY}
-  nlohmann_json::nlohmann_json fmt::fmt OpenSSL::Crypto ${FBV_MPFI_LIBRARIES} mujoco::mujoco)
-
-file(GLOB FBV_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
-add_executable(fbverify ${FBV_CLI_SOURCES})
+# Lowest first; each layer names the layers it uses (the ones below those come with them).
+# core, io and checker are the trusted part with the certificate's format (docs/architecture.md).
+fbv_layer(core LINK Eigen3::Eigen Boost::headers)
+target_include_directories(fbv_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/generated)
+fbv_layer(io DEPENDS core LINK fmt::fmt)
+fbv_layer(linalg DEPENDS core)
+fbv_layer(model DEPENDS io linalg LINK yaml-cpp ${urdfdom_LIBRARIES} ${TINYXML_LIBRARY} fmt::fmt)
+target_include_directories(fbv_model PUBLIC ${urdfdom_INCLUDE_DIRS})
+fbv_layer(dynamics DEPENDS model)
+fbv_layer(bnb DEPENDS core LINK TBB::tbb)
+fbv_layer(constants DEPENDS dynamics bnb LINK nlohmann_json::nlohmann_json fmt::fmt)
+fbv_layer(certify DEPENDS constants LINK yaml-cpp nlohmann_json::nlohmann_json fmt::fmt OpenSSL::Crypto)
+fbv_layer(checker DEPENDS certify LINK ${FBV_MPFI_LIBRARIES})
+fbv_layer(region DEPENDS certify)
+fbv_layer(report DEPENDS certify)
+fbv_layer(simulate DEPENDS region report LINK mujoco::mujoco TBB::tbb)
+fbv_layer(cli PROGRAM fbverify DEPENDS checker simulate LINK CLI11::CLI11)
 target_include_directories(fbverify PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(fbverify PRIVATE fbv CLI11::CLI11)
+fbv_write_layer_table(${CMAKE_CURRENT_BINARY_DIR}/layers.txt)
+# Everything but the command line, for the tests, fuzzers and benchmarks.
+add_library(fbv INTERFACE)
+target_link_libraries(fbv INTERFACE fbv_checker fbv_simulate)
 
 if(FBV_BUILD_TESTS)
   enable_testing()

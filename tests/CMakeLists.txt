@@ -22,6 +22,23 @@ foreach(layer io model dynamics linalg bnb constants certify checker report regi
   endif()
 endforeach()
 
+# The layer check (cmake/check_layers.cmake) on the sources, and on a tree made to break it: a
+# lower layer that includes a higher one's header must fail it.
+add_test(NAME Layers.IncludesFollowTheLayers COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+         -DTABLE=${PROJECT_BINARY_DIR}/layers.txt -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+set(upside_down ${CMAKE_CURRENT_BINARY_DIR}/layer-check-upside-down)
+file(WRITE ${upside_down}/src/low/low.cpp "#include \"fbv/high/high.hpp\"\n")
+file(WRITE ${upside_down}/include/fbv/high/high.hpp "#include \"fbv/low/low.hpp\"\n")
+file(WRITE ${upside_down}/layers.txt "low=low\nhigh=high,low\n")
+add_test(NAME Layers.AnIncludeOfAHigherLayerFails COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${upside_down}
+         -DTABLE=${upside_down}/layers.txt -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+set_tests_properties(Layers.AnIncludeOfAHigherLayerFails PROPERTIES
+  PASS_REGULAR_EXPRESSION "src/low/low.cpp: #include \"fbv/high/high.hpp\": layer low")
+
+# docs/architecture.md, the newcomers' map, names only paths that exist.
+add_test(NAME Docs.ArchitectureNamesPathsThatExist COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+         -DDOC=docs/architecture.md -P ${PROJECT_SOURCE_DIR}/cmake/check_doc_paths.cmake)
+
 # The dynamics tests compare against Orocos KDL.
 if(TARGET dynamics_tests)
   find_package(orocos_kdl REQUIRED)

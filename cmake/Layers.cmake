@@ -1,0 +1,50 @@
+# The layers of fbverify, one library per folder of src/ (docs/architecture.md). fbv_layer(NAME
+# DEPENDS ... LINK ...) makes fbv_NAME from src/NAME/*.cpp (an INTERFACE library when the layer is
+# headers only) and links the layers it depends on. The same table is what the layer check reads
+# (cmake/check_layers.cmake, the ctest Layers.IncludesFollowTheLayers): a file of a layer includes
+# the headers of its own layer and of the layers below it, nothing above or beside.
+
+set_property(GLOBAL PROPERTY FBV_LAYER_TABLE "")
+
+# PROGRAM EXE makes the layer the executable EXE instead of a library (the command line).
+function(fbv_layer name)
+  cmake_parse_arguments(LAYER "" "PROGRAM" "DEPENDS;LINK" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${name}/*.cpp)
+  if(LAYER_PROGRAM)
+    add_executable(${LAYER_PROGRAM} ${sources})
+    set(scope PRIVATE)
+  elseif(sources)
+    add_library(fbv_${name} STATIC ${sources})
+    set(scope PUBLIC)
+  else()
+    add_library(fbv_${name} INTERFACE)
+    set(scope INTERFACE)
+  endif()
+  set(below ${name})
+  set(links)
+  foreach(dependency IN LISTS LAYER_DEPENDS)
+    get_property(known GLOBAL PROPERTY FBV_LAYER_${dependency}_BELOW SET)
+    if(NOT known)
+      message(FATAL_ERROR "layer ${name} depends on ${dependency}, which is not declared before it")
+    endif()
+    get_property(dependency_below GLOBAL PROPERTY FBV_LAYER_${dependency}_BELOW)
+    list(APPEND below ${dependency_below})
+    list(APPEND links fbv_${dependency})
+  endforeach()
+  set(target fbv_${name})
+  if(LAYER_PROGRAM)
+    set(target ${LAYER_PROGRAM})
+  endif()
+  target_link_libraries(${target} ${scope} ${links} ${LAYER_LINK})
+  list(REMOVE_DUPLICATES below)
+  set_property(GLOBAL PROPERTY FBV_LAYER_${name}_BELOW ${below})
+  string(REPLACE ";" "," below_text "${below}")
+  set_property(GLOBAL APPEND PROPERTY FBV_LAYER_TABLE "${name}=${below_text}")
+endfunction()
+
+# Writes the table (one `layer=itself,layers,below` per line) for the layer check.
+function(fbv_write_layer_table file)
+  get_property(table GLOBAL PROPERTY FBV_LAYER_TABLE)
+  string(REPLACE ";" "\n" text "${table}")
+  file(WRITE ${file} "${text}\n")
+endfunction()

@@ -1,0 +1,23 @@
+# cmake -DSOURCE_DIR=... -DDOC=docs/architecture.md -P check_doc_paths.cmake: every `path` the
+# document names (a backquoted word with a '/', and no spaces) exists in the source tree, so
+# that the map stays true when files move.
+cmake_minimum_required(VERSION 3.25)
+file(READ ${SOURCE_DIR}/${DOC} text)
+string(REGEX MATCHALL "`[A-Za-z0-9_.-]+/[A-Za-z0-9_./-]*`" quoted "${text}")
+set(missing)
+set(count 0)
+foreach(q IN LISTS quoted)
+  string(REPLACE "`" "" path "${q}")
+  math(EXPR count "${count} + 1")
+  if(NOT EXISTS ${SOURCE_DIR}/${path})
+    list(APPEND missing ${path})
+  endif()
+endforeach()
+if(missing)
+  list(JOIN missing ", " text)
+  message(FATAL_ERROR "${DOC} names paths that do not exist: ${text}")
+endif()
+if(count EQUAL 0)
+  message(FATAL_ERROR "${DOC} names no path: the check would check nothing")
+endif()
+message(STATUS "${DOC}: the ${count} paths it names exist")

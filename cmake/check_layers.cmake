@@ -1,0 +1,41 @@
+# The layer check: cmake -DSOURCE_DIR=... -DTABLE=<build>/layers.txt -P check_layers.cmake.
+# Every `#include "fbv/LAYER/..."` in src/X/ and include/fbv/X/ must name X or a layer below X in
+# the table cmake/Layers.cmake wrote; a top-level header (fbv/exit_codes.hpp, the generated
+# fbv/version.hpp) may be included anywhere. Fails listing every include that runs against the
+# layers, and every folder of src/ that is no layer.
+cmake_minimum_required(VERSION 3.25)
+file(STRINGS ${TABLE} rows)
+set(layers)
+foreach(row IN LISTS rows)
+  string(REGEX MATCH "^([a-z_]+)=(.*)$" _ "${row}")
+  set(layer ${CMAKE_MATCH_1})
+  string(REPLACE "," ";" below_${layer} "${CMAKE_MATCH_2}")
+  list(APPEND layers ${layer})
+endforeach()
+
+set(violations)
+file(GLOB folders LIST_DIRECTORIES true RELATIVE ${SOURCE_DIR}/src ${SOURCE_DIR}/src/*)
+foreach(folder IN LISTS folders)
+  if(IS_DIRECTORY ${SOURCE_DIR}/src/${folder} AND NOT folder IN_LIST layers)
+    list(APPEND violations "src/${folder}/ is no layer of cmake/Layers.cmake")
+  endif()
+endforeach()
+foreach(layer IN LISTS layers)
+  file(GLOB_RECURSE files RELATIVE ${SOURCE_DIR}
+       ${SOURCE_DIR}/src/${layer}/*.cpp ${SOURCE_DIR}/src/${layer}/*.hpp ${SOURCE_DIR}/include/fbv/${layer}/*.hpp)
+  foreach(file IN LISTS files)
+    file(STRINGS ${SOURCE_DIR}/${file} includes REGEX "^#include \"fbv/[a-z_]+/")
+    foreach(line IN LISTS includes)
+      string(REGEX MATCH "^#include \"fbv/([a-z_]+)/" _ "${line}")
+      if(NOT CMAKE_MATCH_1 IN_LIST below_${layer})
+        list(APPEND violations "${file}: ${line}: layer ${layer} may include only ${below_${layer}}")
+      endif()
+    endforeach()
+  endforeach()
+endforeach()
+if(violations)
+  list(JOIN violations "\n" text)
+  message(FATAL_ERROR "includes against the layers:\n${text}")
+endif()
+list(LENGTH layers count)
+message(STATUS "${count} layers; every include follows them")
