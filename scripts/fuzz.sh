@@ -8,9 +8,8 @@
 # the script; the other harnesses still run. Usage: scripts/fuzz.sh [SECONDS] [NAME...]
 # Environment: BUILD_DIR, a build directory already configured with FBV_FUZZ (the sanitizer
 # job's build-asan/); unset, build-fuzz/ is configured here. FUZZ_SEED and FUZZ_RUNS (inputs per
-# harness, SECONDS then only caps the time) make a run repeatable: the same seed, corpus and
-# count try the same inputs on any machine (address randomisation off, below), so a failure on CI
-# reproduces here. Unset, libFuzzer
+# harness, SECONDS then only caps the time) make a run repeatable: the same seed, corpus, count
+# and checkout path try the same inputs (address randomisation off, below). Unset, libFuzzer
 # picks a new seed each run, which is what exploring for new bugs wants.
 set -euo pipefail
 cd "$(dirname "$0")/.."

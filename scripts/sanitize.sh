@@ -6,9 +6,11 @@
 # each libFuzzer harness tries FUZZ_RUNS new inputs (default 20000) from seed FUZZ_SEED (default
 # 1), within FUZZ_SECONDS (default 300; 0 skips), from the same build (scripts/fuzz.sh): a crash,
 # a sanitizer report or an exception other than fbv::InputError fails the job. A fixed seed and
-# count make the gate repeatable: a clean-clone run here tries what CI will try (with a new seed
-# each run, CI once tried an input no run here had, and found a TinyXML over-read). Searching for
-# new bugs is scripts/fuzz.sh's default, a new seed each run. The suites that are not about
+# count make the gate repeatable: a rerun in the same checkout tries the same inputs, so a failure
+# reproduces. A checkout at another path changes a few comparisons at start-up (the paths the
+# harnesses are built with), and its run drifts from this one: CI and a clean clone here try
+# mostly, not exactly, the same inputs. (With a new seed each run, CI once tried an input no run
+# here had, and found a TinyXML over-read.) Searching for new bugs is scripts/fuzz.sh's default. The suites that are not about
 # input (dynamics, constants, simulation, ...) are not built, nor the checker's: replaying a
 # certificate re-evaluates every box of its covers, 500 s a test under ASan.
 set -euo pipefail
