@@ -39,8 +39,8 @@ std::unique_ptr<bnb::Objective> gravity_jacobian_norm(const RobotModel& robot) {
     else
       return gravity_jacobian(robot.rigid, x);
   };
-  return std::make_unique<MatrixEigenObjective<decltype(jacobian)>>(std::move(jacobian), robot.nq(),
-                                                                    EigenQuantity::kSpectralNorm);
+  return std::make_unique<MatrixEigenObjective<decltype(jacobian), true>>(std::move(jacobian), robot.nq(),
+                                                                          EigenQuantity::kSpectralNorm);
 }
 
 }  // namespace

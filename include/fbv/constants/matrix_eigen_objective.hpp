@@ -1,11 +1,14 @@
 // Branch-and-bound objectives over the extreme eigenvalues of a symmetric-matrix function M(x)
 // (H, the symmetric parts of K_s and B_s, dg/dx). On each box, M is enclosed by the natural
 // extension intersected with the centred form M(c) + sum_k dM/dx_k(box) (x_k - c_k) (one dual
-// pass gives both), and the eigenvalue bounds of symmetric_eigen_bounds.hpp are applied.
+// pass gives both), and the eigenvalue bounds of symmetric_eigen_bounds.hpp are applied. With
+// kAffineForm, the bounds of M's affine form over the box (fbv/core/affine.hpp) are intersected
+// with them on every box: a fixed rule, so the same inputs and budget give the same cover.
 //
 // `F` is a generic callable: template <class S> MatrixX<S> operator()(const VectorX<S>& x), used
-// with S = double (estimates), Interval (the centre) and Dual<Interval> (box and derivatives).
-// The matrix is symmetrised ((M + M^T) / 2) before its eigenvalues are bounded.
+// with S = double (estimates), Interval (the centre), Dual<Interval> (box and derivatives) and,
+// with kAffineForm, Affine. The matrix is symmetrised ((M + M^T) / 2) before its eigenvalues
+// are bounded.
 #pragma once
 
 #include <Eigen/Eigenvalues>
@@ -20,6 +23,7 @@
 #include <vector>
 
 #include "fbv/bnb/maximize.hpp"
+#include "fbv/core/affine.hpp"
 #include "fbv/core/dual.hpp"
 #include "fbv/linalg/symmetric_eigen_bounds.hpp"
 #include "fbv/model/rigid_body_model.hpp"
@@ -36,7 +40,7 @@ enum class EigenQuantity {
 // it is discarded; points that violate it are no witnesses.
 using BoxConstraint = std::function<bool(const bnb::Box&)>;  // true: certainly infeasible
 
-template <class F>
+template <class F, bool kAffineForm = false>
 class MatrixEigenObjective : public bnb::Objective {
  public:
   // taylor_order 2 adds the second-order Taylor form (one nested dual pass over the box and a
@@ -100,6 +104,7 @@ class MatrixEigenObjective : public bnb::Objective {
     }
     EigenvalueBounds b = symmetric_eigenvalue_bounds(cm, 30);
     if (taylor2) tighten_by_vertices(*taylor2, b);
+    if constexpr (kAffineForm) tighten_by_affine_form(box, cm.natural, b);
     e.value = value_of(b);
     // The smear rule's gradient (any choice of side is sound): the bounded eigenvalue's
     // sensitivity when the eigen-bounds computed one, else the largest entry of dM/dx_k.
@@ -160,6 +165,32 @@ class MatrixEigenObjective : public bnb::Objective {
         b.max_upper = std::fmin(b.max_upper, v->max_upper);
         b.max_sensitivity = v->max_sensitivity;
       }
+  }
+
+  // M over the box in affine arithmetic: M(x) = C + sum_k A_k e_k + E, e in [-1, 1]^n, |E_ij| <=
+  // err_ij. The A_k are points where the centred form's slopes are intervals widened by the
+  // kinematic chain's dependency (cos^2 + sin^2, the rotations of composite inertias); E enters
+  // as one more slope with offset 1. Both outer sides of its eigenvalue bounds narrow b's.
+  void tighten_by_affine_form(const bnb::Box& box, const IntervalMatrixX& natural, EigenvalueBounds& b) const {
+    VectorX<Affine> x(n_);
+    for (int k = 0; k < n_; ++k) x[k] = Affine::variable(box[k], k, n_);
+    const MatrixX<Affine> a = f_(x);
+    const Eigen::Index m = a.rows();
+    CentredMatrix am{IntervalMatrixX(m, m), std::vector<IntervalMatrixX>(n_ + 1, IntervalMatrixX(m, m)),
+                     std::vector<Interval>(n_, Interval(-1.0, 1.0)), natural};
+    am.offsets.push_back(Interval(1.0));
+    for (Eigen::Index i = 0; i < m; ++i)
+      for (Eigen::Index j = 0; j < m; ++j) {
+        const Affine& entry = a(i, j);
+        am.centre(i, j) = Interval(entry.centre());
+        for (int k = 0; k < n_; ++k) am.slopes[k](i, j) = Interval(entry.coefficient(k));
+        am.slopes[n_](i, j) = Interval(-entry.error(), entry.error());
+      }
+    am.centre = symmetric_part(am.centre);
+    for (auto& s : am.slopes) s = symmetric_part(s);
+    const EigenvalueBounds ab = symmetric_eigenvalue_bounds(am, 30);
+    b.min_lower = std::fmax(b.min_lower, ab.min_lower);
+    b.max_upper = std::fmin(b.max_upper, ab.max_upper);
   }
 
   // M on the box as nested duals (its value and slopes over the box, for the first-order
