@@ -324,7 +324,7 @@ TEST_P(Tampering, MalformedCertificatesAreInputErrorsNamingTheField) {
   const Outcome directory = check_file(folder(Honest::kCertified));
   EXPECT_TRUE(directory.malformed);
   EXPECT_NE(directory.message.find("it is a directory"), std::string::npos) << directory.message;
-  std::ofstream(folder(Honest::kCertified) / "c.json") << "{\"format\": \"fbverify-certificate\", \"format_version\": 2, ";
+  std::ofstream(folder(Honest::kCertified) / "c.json") << "{\"format\": \"fbverify-certificate\", \"format_version\": 3, ";
   expect_malformed(check_file(folder(Honest::kCertified) / "c.json"), "not JSON");
 }
 
@@ -426,7 +426,7 @@ std::vector<Forgery> forgeries() {
       {"unknown top-level field", Honest::kNotCertified, [](Json& c) { c["trusted"] = true; }, "unknown field `trusted`", true},
       {"unknown field in a constant", Honest::kNotCertified, [](Json& c) { constant(c, "k_g")["status"] = "gap_reached"; },
        "unknown field `status`", true},
-      {"format version", Honest::kNotCertified, [](Json& c) { c["format_version"] = 3; }, "format_version", true},
+      {"format version", Honest::kNotCertified, [](Json& c) { c["format_version"] = 2; }, "format_version", true},
       {"split letter beyond the cover's dimension", Honest::kNotCertified,
        [](Json& c) { constant(c, "max_skew_K_s")["cover"]["splits"] = "z.."; }, "is neither '.'", true},
   };

@@ -48,7 +48,7 @@ TEST_F(CheckCli, AForgedCertificateIsRejected) {
 
 TEST_F(CheckCli, NotACertificateIsBadInputNamingTheFile) {
   const fs::path bogus = dir_->path() / "bogus.json";
-  std::ofstream(bogus) << "{\"format\": \"fbverify-certificate\", \"format_version\": 2}\n";
+  std::ofstream(bogus) << "{\"format\": \"fbverify-certificate\", \"format_version\": 3}\n";
   expect_bad_input(run_fbverify(*dir_, "check " + quoted(bogus)), bogus.string(), "missing field");
   expect_bad_input(run_fbverify(*dir_, "check " + quoted(dir_->path())), dir_->path().string(), "it is a directory");
 }

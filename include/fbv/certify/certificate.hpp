@@ -21,7 +21,9 @@
 namespace fbv {
 
 inline constexpr const char* kCertificateFormatName = "fbverify-certificate";  // its "format" field
-inline constexpr int kCertificateFormatVersion = 2;
+// 3: the leaf bounds of H and dg/dx also intersect their affine form's eigenvalue bounds, so a
+// format-2 cover no longer replays bit for bit; it is refused as another format instead.
+inline constexpr int kCertificateFormatVersion = 3;
 
 // What every certificate says it covers, and the checker requires verbatim.
 extern const char* const kCertificateScope;
