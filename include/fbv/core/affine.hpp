@@ -14,11 +14,11 @@
 #pragma once
 
 #include <array>
-#include <cfloat>
 #include <span>
 
 #include <Eigen/Core>
 
+#include "fbv/core/eigen_traits.hpp"
 #include "fbv/core/interval.hpp"
 #include "fbv/core/scalar.hpp"
 
@@ -81,25 +81,6 @@ inline Affine imag(const Affine&) { return Affine(0.0); }
 namespace Eigen {
 
 template <>
-struct NumTraits<fbv::Affine> : GenericNumTraits<fbv::Affine> {
-  using Real = fbv::Affine;
-  using NonInteger = fbv::Affine;
-  using Nested = fbv::Affine;
-  using Literal = fbv::Affine;
-  enum {
-    IsComplex = 0,
-    IsInteger = 0,
-    IsSigned = 1,
-    RequireInitialization = 1,
-    ReadCost = 20,
-    AddCost = 40,
-    MulCost = 80
-  };
-  static inline Real epsilon() { return Real(DBL_EPSILON); }
-  static inline Real dummy_precision() { return Real(1e-12); }
-  static inline Real highest() { return Real(DBL_MAX); }
-  static inline Real lowest() { return Real(-DBL_MAX); }
-  static inline int digits10() { return DBL_DIG; }
-};
+struct NumTraits<fbv::Affine> : fbv::RealNumTraits<fbv::Affine, double, 20, 40, 80> {};
 
 }  // namespace Eigen

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "fbv/core/eigen_traits.hpp"
 #include "fbv/core/eigen.hpp"
 #include "fbv/core/interval.hpp"
 #include "fbv/core/scalar.hpp"
@@ -332,26 +333,7 @@ const Dual<T, N>& conj(const Dual<T, N>& x) { return x; }
 
 namespace Eigen {
 template <class T, int N>
-struct NumTraits<fbv::Dual<T, N>> : GenericNumTraits<fbv::Dual<T, N>> {
-  using Real = fbv::Dual<T, N>;
-  using NonInteger = fbv::Dual<T, N>;
-  using Nested = fbv::Dual<T, N>;
-  using Literal = fbv::Dual<T, N>;
-  enum {
-    IsComplex = 0,
-    IsInteger = 0,
-    IsSigned = 1,
-    RequireInitialization = 1,
-    ReadCost = 1,
-    AddCost = 16,
-    MulCost = 32
-  };
-  static inline Real epsilon() { return Real(NumTraits<T>::epsilon()); }
-  static inline Real dummy_precision() { return Real(NumTraits<T>::dummy_precision()); }
-  static inline Real highest() { return Real(NumTraits<T>::highest()); }
-  static inline Real lowest() { return Real(NumTraits<T>::lowest()); }
-  static inline int digits10() { return NumTraits<T>::digits10(); }
-};
+struct NumTraits<fbv::Dual<T, N>> : fbv::RealNumTraits<fbv::Dual<T, N>, T, 1, 16, 32> {};
 template <class T, int N, typename BinaryOp>
 struct ScalarBinaryOpTraits<fbv::Dual<T, N>, double, BinaryOp> {
   using ReturnType = fbv::Dual<T, N>;

@@ -4,33 +4,14 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <cfloat>
 
+#include "fbv/core/eigen_traits.hpp"
 #include "fbv/core/interval.hpp"
 
 namespace Eigen {
 
 template <>
-struct NumTraits<fbv::Interval> : GenericNumTraits<fbv::Interval> {
-  using Real = fbv::Interval;
-  using NonInteger = fbv::Interval;
-  using Nested = fbv::Interval;
-  using Literal = fbv::Interval;
-  enum {
-    IsComplex = 0,
-    IsInteger = 0,
-    IsSigned = 1,
-    RequireInitialization = 1,
-    ReadCost = 2,
-    AddCost = 8,
-    MulCost = 16
-  };
-  static inline Real epsilon() { return Real(DBL_EPSILON); }
-  static inline Real dummy_precision() { return Real(1e-12); }
-  static inline Real highest() { return Real(DBL_MAX); }
-  static inline Real lowest() { return Real(-DBL_MAX); }
-  static inline int digits10() { return DBL_DIG; }
-};
+struct NumTraits<fbv::Interval> : fbv::RealNumTraits<fbv::Interval, double, 2, 8, 16> {};
 
 }  // namespace Eigen
 
