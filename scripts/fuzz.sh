@@ -42,8 +42,9 @@ fuzz_one() {
   mkdir -p "$BUILD_DIR/fuzz-corpus/$name"
   local options=()
   if [ -f "tests/fuzz/$name.dict" ]; then options+=(-dict="$root/tests/fuzz/$name.dict"); fi
-  if [ -n "${FUZZ_SEED:-}" ]; then options+=(-seed="$FUZZ_SEED"); fi
-  if [ -n "${FUZZ_RUNS:-}" ]; then options+=(-runs="$FUZZ_RUNS" -reload=0); fi
+  # -reload=0: a repeatable run must not pick up corpus files that another run writes meanwhile.
+  if [ -n "${FUZZ_SEED:-}" ]; then options+=(-seed="$FUZZ_SEED" -reload=0); fi
+  if [ -n "${FUZZ_RUNS:-}" ]; then options+=(-runs="$FUZZ_RUNS"); fi
   if "${fixed_layout[@]}" "$BUILD_DIR"/tests/fuzz/fuzz_"$name" "$BUILD_DIR/fuzz-corpus/$name" "$BUILD_DIR/fuzz-seeds/$name" \
        "$root/tests/fuzz/seeds/$name" "${options[@]}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 \
        -artifact_prefix="$BUILD_DIR/fuzz-crashes/$name-" -print_final_stats=1 >"$BUILD_DIR/fuzz-$name.log" 2>&1; then
