@@ -79,6 +79,7 @@ fbv_layer(simulate DEPENDS region report LINK mujoco::mujoco TBB::tbb)
 fbv_layer(cli PROGRAM fbverify DEPENDS checker simulate LINK CLI11::CLI11)
 target_include_directories(fbverify PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 fbv_write_layer_table(${CMAKE_CURRENT_BINARY_DIR}/layers.txt)
+fbv_write_link_closure(fbv_checker ${CMAKE_CURRENT_BINARY_DIR}/checker-links.txt)
 # Everything but the command line, for the tests, fuzzers and benchmarks.
 add_library(fbv INTERFACE)
 target_link_libraries(fbv INTERFACE fbv_checker fbv_simulate)

@@ -35,6 +35,17 @@ add_test(NAME Layers.AnIncludeOfAHigherLayerFails COMMAND ${CMAKE_COMMAND} -DSOU
 set_tests_properties(Layers.AnIncludeOfAHigherLayerFails PROPERTIES
   PASS_REGULAR_EXPRESSION "src/low/low.cpp: #include \"fbv/high/high.hpp\": layer low")
 
+# The checker links neither the simulator nor the layers above it (cmake/check_link_closure.cmake),
+# and a closure that holds MuJoCo must fail the check.
+set(checker_forbidden "mujoco;fbv_simulate;fbv_region;fbv_report;fbv_cli")
+add_test(NAME Layers.CheckerLinksNoSimulator COMMAND ${CMAKE_COMMAND} -DCLOSURE=${PROJECT_BINARY_DIR}/checker-links.txt
+         "-DFORBIDDEN=${checker_forbidden}" -P ${PROJECT_SOURCE_DIR}/cmake/check_link_closure.cmake)
+set(with_mujoco ${CMAKE_CURRENT_BINARY_DIR}/link-check-with-mujoco.txt)
+file(WRITE ${with_mujoco} "fbv_checker\nfbv_certify\nmujoco::mujoco\n")
+add_test(NAME Layers.ACheckerThatLinksMuJoCoFails COMMAND ${CMAKE_COMMAND} -DCLOSURE=${with_mujoco}
+         "-DFORBIDDEN=${checker_forbidden}" -P ${PROJECT_SOURCE_DIR}/cmake/check_link_closure.cmake)
+set_tests_properties(Layers.ACheckerThatLinksMuJoCoFails PROPERTIES PASS_REGULAR_EXPRESSION "mujoco::mujoco \\(matches mujoco\\)")
+
 # docs/architecture.md, the newcomers' map, names only paths that exist.
 add_test(NAME Docs.ArchitectureNamesPathsThatExist COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
          -DDOC=docs/architecture.md -P ${PROJECT_SOURCE_DIR}/cmake/check_doc_paths.cmake)
