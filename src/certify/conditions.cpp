@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "fbv/io/input_error.hpp"
 #include "fbv/linalg/symmetric_eigen_bounds.hpp"
 
 namespace fbv {
@@ -81,6 +82,12 @@ const std::vector<std::string>& constants_the_conditions_use() {
   static const std::vector<std::string> names{"lambda_max_H",       "k_g",          "k_K",         "k_x",
                                               "min_lambda_min_K_s", "min_lambda_min_B_s", "max_skew_K_s", "max_skew_B_s"};
   return names;
+}
+
+void require_suspension(const RobotModel& robot) {
+  if (robot.n_passive == 0)
+    throw InputError({robot.model_file.string()},
+                     "the model has no passive coordinates: conditions (48)-(50) need a suspension");
 }
 
 ConditionConstants condition_constants(const ConstantsReport& report) {

@@ -1,8 +1,11 @@
 #include "fbv/certify/sweep.hpp"
 
+#include <fmt/format.h>
+
+#include <chrono>
 #include <utility>
 
-#include <fmt/format.h>
+#include "fbv/io/input_error.hpp"
 
 namespace fbv {
 
@@ -55,6 +58,57 @@ RobotModel with_payload_mass_up_to(const RobotModel& robot, double m) {
   Payload p = *robot.payload;
   p.mass.high = Interval(m);
   return with_payload(robot, p);
+}
+
+const char* ParameterSweep::what() const {
+  return parameter == SweptParameter::kPayloadMass ? "payload mass upper end (kg)" : "passive domain scale s";
+}
+
+ParameterSweep parameter_sweep(const RobotModel& robot, SweptParameter parameter, double sweep_max, double tolerance) {
+  ParameterSweep s{parameter, 0.0, sweep_max, 0};
+  if (parameter == SweptParameter::kPayloadMass) {
+    if (!robot.payload || robot.payload->mass.is_point())
+      throw InputError({robot.model_file.string()}, "--max-payload needs a `payload:` block with a mass range [lo, hi]");
+    s.lo = robot.payload->mass.low.upper();
+    s.hi = robot.payload->mass.high.lower();
+  }
+  s.tolerance = tolerance > 0 ? tolerance : 0.01 * (s.hi - s.lo);
+  return s;
+}
+
+ParameterSweepResult sweep_certification(const RobotModel& robot, const Gains& gains, const ParameterSweep& sweep,
+                                         const ConstantsOptions& options,
+                                         const std::function<void(const SweepStep&)>& on_step) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  ParameterSweepResult r;
+  r.sweep = largest_certified(sweep.lo, sweep.hi, sweep.tolerance, [&](double x) {
+    const auto t0 = Clock::now();
+    const RobotModel at = sweep.parameter == SweptParameter::kPayloadMass ? with_payload_mass_up_to(robot, x)
+                                                                          : with_passive_domain_scaled(robot, x);
+    const GainsVerdict v = certify_gains(at, gains, options);
+    const SweepStep s{x, v.verdict, limiting_conditions(v.conditions),
+                      std::chrono::duration<double>(Clock::now() - t0).count()};
+    if (on_step) on_step(s);
+    return s;
+  });
+  r.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  r.all_certified = r.sweep.certified && *r.sweep.certified == sweep.hi;
+  for (const auto& s : r.sweep.steps)
+    if (s.verdict != Verdict::kCertified && s.value == r.sweep.first_failing) r.limited_by = s.limited_by;
+  return r;
+}
+
+nlohmann::json sweep_json(const ParameterSweep& sweep, const ParameterSweepResult& r) {
+  nlohmann::json steps = nlohmann::json::array();
+  for (const auto& s : r.sweep.steps)
+    steps.push_back({{"value", s.value}, {"verdict", to_string(s.verdict)}, {"seconds", s.seconds}, {"limited_by", s.limited_by}});
+  return {{"sweep", sweep.parameter == SweptParameter::kPayloadMass ? "max_payload" : "domain"},
+          {"certified", r.sweep.certified ? nlohmann::json(*r.sweep.certified) : nlohmann::json()},
+          {"first_failing", r.all_certified ? nlohmann::json() : nlohmann::json(r.sweep.first_failing)},
+          {"limited_by", r.limited_by},
+          {"steps", steps},
+          {"seconds", r.seconds}};
 }
 
 }  // namespace fbv

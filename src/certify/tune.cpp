@@ -7,6 +7,16 @@
 #include "fbv/io/input_error.hpp"
 
 namespace fbv {
+
+const char* to_string(AlphaRangeStatus s) {
+  switch (s) {
+    case AlphaRangeStatus::kProven: return "proven";
+    case AlphaRangeStatus::kEmpty: return "empty";
+    case AlphaRangeStatus::kUndecided: return "undecided";
+  }
+  return "?";
+}
+
 namespace {
 
 // m * 10^exponent in plain notation ("161", "0.0521", "1200"), which every gains reader takes.

@@ -1,7 +1,6 @@
 // fbverify --certify GAINS (also `fbverify certify GAINS`): the verdict on a gains file.
 #include <fmt/format.h>
 
-#include <chrono>
 #include <fstream>
 #include <optional>
 #include <iostream>
@@ -12,11 +11,10 @@
 #include "fbv/certify/conditions.hpp"
 #include "fbv/certify/sweep.hpp"
 #include "fbv/exit_codes.hpp"
-#include "fbv/constants/constants_json.hpp"
 #include "fbv/io/input_error.hpp"
 #include "fbv/io/output_file.hpp"
 #include "fbv/report/report.hpp"
-#include "fbv/version.hpp"
+#include "fbv/report/result_file.hpp"
 
 namespace fbv::cli {
 namespace {
@@ -30,46 +28,6 @@ struct CertifyArgs {
   double tolerance = 0;  // of the sweeps; 0: 1% of the range searched
   double sweep_max = 1;  // --sweep-domain searches s in (0, sweep_max]
 };
-
-nlohmann::json result_json(const GainsVerdict& v, const Gains& gains, const RobotModel& robot, const CertifyArgs& a) {
-  nlohmann::json j;
-  j["verdict"] = to_string(v.verdict);
-  j["tool_version"] = kVersion;
-  j["model"] = robot.name;
-  j["model_file"] = robot.model_file.string();
-  j["gains_file"] = gains.file.string();
-  for (const auto& f : robot.input_files) j["inputs"]["sha256"][f.string()] = sha256_of_file(f);
-  j["inputs"]["sha256"][gains.file.string()] = sha256_of_file(gains.file);
-  j["search"] = {{"relative_gap", a.search.gap}, {"time_limit_seconds", a.search.time_limit}, {"max_boxes", a.search.max_boxes}};
-  j["assumptions"] = report::certification_assumptions();
-  j["alpha"] = v.alpha;
-  j["alpha_chosen_by_fbverify"] = v.alpha_chosen;
-  // The range (50) itself, so that a CI gate can place another alpha without parsing advice text.
-  j["alpha_range"] = alpha_range_json(v.alpha_range);
-  j["conditions"] = nlohmann::json::array();
-  for (const auto& r : v.conditions) {
-    nlohmann::json c;
-    c["id"] = to_string(r.id);
-    c["statement"] = r.statement;
-    c["holds"] = r.truth == Truth::kHolds ? nlohmann::json(true) : r.truth == Truth::kViolated ? nlohmann::json(false) : nlohmann::json();
-    c["truth"] = to_string(r.truth);
-    c["decides"] = r.decides;
-    c["value"] = interval_json(r.value);
-    c["threshold"] = interval_json(r.threshold);
-    c["margin"] = interval_json(r.margin);
-    if (r.truth != Truth::kHolds && !r.advice.empty()) c["advice"] = r.advice;
-    c["uses"] = r.uses;
-    j["conditions"].push_back(c);
-  }
-  nlohmann::json constants = constants_to_json(v.report);
-  j["constants"] = std::move(constants["constants"]);
-  j["domain"] = std::move(constants["domain"]);
-  j["lint"] = nlohmann::json::array();
-  for (const auto& l : gains.lint)
-    j["lint"].push_back({{"file", l.file}, {"line", l.line}, {"message", l.message},
-                         {"severity", l.severity == LintFinding::Severity::kWarning ? "warning" : "note"}});
-  return j;
-}
 
 void print_screen(Verdict verdict, double alpha, bool chosen, const std::vector<ConditionResult>& conditions,
                   const Gains& gains, const RobotModel& robot) {
@@ -109,51 +67,30 @@ void check_report_names(const CertifyArgs& a) {
 
 ConstantsOptions options_of(const CertifyArgs& a) { return constants_options(a.search, a.json); }
 
-// --max-payload (the payload mass range's upper end, from its lower end to the declared one) and
-// --sweep-domain (a factor s on the passive box about the rest point, in (0, --sweep-max]).
+// --max-payload and --sweep-domain (fbv/certify/sweep.hpp).
 int sweep(const RobotModel& robot, const Gains& gains, const CertifyArgs& a) {
   if (a.max_payload && a.sweep_domain) throw InputError({"--max-payload"}, "give --max-payload or --sweep-domain, not both");
-  if (a.max_payload && (!robot.payload || robot.payload->mass.is_point()))
-    throw InputError({robot.model_file.string()}, "--max-payload needs a `payload:` block with a mass range [lo, hi]");
-  const std::string what = a.max_payload ? "payload mass upper end (kg)" : "passive domain scale s";
-  const double lo = a.max_payload ? robot.payload->mass.low.upper() : 0.0;
-  const double hi = a.max_payload ? robot.payload->mass.high.lower() : a.sweep_max;
-  const auto start = std::chrono::steady_clock::now();
-  const SweepResult r = largest_certified(lo, hi, a.tolerance > 0 ? a.tolerance : 0.01 * (hi - lo), [&](double x) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const RobotModel at = a.max_payload ? with_payload_mass_up_to(robot, x) : with_passive_domain_scaled(robot, x);
-    const GainsVerdict v = certify_gains(at, gains, options_of(a));
-    const SweepStep s{x, v.verdict, limiting_conditions(v.conditions),
-                      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()};
+  const ParameterSweep sweep = parameter_sweep(
+      robot, a.max_payload ? SweptParameter::kPayloadMass : SweptParameter::kDomainScale, a.sweep_max, a.tolerance);
+  const ParameterSweepResult r = sweep_certification(robot, gains, sweep, options_of(a), [&](const SweepStep& s) {
     if (!a.json)
-      std::cout << fmt::format("{} = {:<10.6g} {:<14} ({:.0f} s)  {}\n", what, x, to_string(s.verdict), s.seconds, s.limited_by)
+      std::cout << fmt::format("{} = {:<10.6g} {:<14} ({:.0f} s)  {}\n", sweep.what(), s.value, to_string(s.verdict),
+                               s.seconds, s.limited_by)
                 << std::flush;
-    return s;
   });
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::string limits;  // at the smallest value that failed
-  for (const auto& s : r.steps)
-    if (s.verdict != Verdict::kCertified && s.value == r.first_failing) limits = s.limited_by;
-  if (a.json) {
-    nlohmann::json steps = nlohmann::json::array();
-    for (const auto& s : r.steps)
-      steps.push_back({{"value", s.value}, {"verdict", to_string(s.verdict)}, {"seconds", s.seconds}, {"limited_by", s.limited_by}});
-    const bool all = r.certified && *r.certified == hi;
-    std::cout << nlohmann::json{{"sweep", a.max_payload ? "max_payload" : "domain"},
-                                {"certified", r.certified ? nlohmann::json(*r.certified) : nlohmann::json()},
-                                {"first_failing", all ? nlohmann::json() : nlohmann::json(r.first_failing)},
-                                {"limited_by", limits}, {"steps", steps}, {"seconds", seconds}}
-                     .dump(2)
-              << "\n";
-  } else if (!r.certified) {
-    std::cout << fmt::format("\nNo tested {} certifies (down to {:.6g}); limited by {}. {:.0f} s.\n", what, r.first_failing, limits, seconds);
-  } else if (*r.certified == hi) {
-    std::cout << fmt::format("\nCERTIFIED over the whole range searched: {} = {:.6g}. {:.0f} s.\n", what, hi, seconds);
-  } else {
-    std::cout << fmt::format("\nLargest certified {}: {:.6g} (not certified at {:.6g}: {}). {:.0f} s.\n", what, *r.certified,
-                             r.first_failing, limits, seconds);
-  }
-  return r.certified ? exit_code::kSuccess : exit_code::kNotCertified;
+  const SweepResult& steps = r.sweep;
+  if (a.json)
+    std::cout << sweep_json(sweep, r).dump(2) << "\n";
+  else if (!steps.certified)
+    std::cout << fmt::format("\nNo tested {} certifies (down to {:.6g}); limited by {}. {:.0f} s.\n", sweep.what(),
+                             steps.first_failing, r.limited_by, r.seconds);
+  else if (r.all_certified)
+    std::cout << fmt::format("\nCERTIFIED over the whole range searched: {} = {:.6g}. {:.0f} s.\n", sweep.what(), sweep.hi,
+                             r.seconds);
+  else
+    std::cout << fmt::format("\nLargest certified {}: {:.6g} (not certified at {:.6g}: {}). {:.0f} s.\n", sweep.what(),
+                             *steps.certified, steps.first_failing, r.limited_by, r.seconds);
+  return steps.certified ? exit_code::kSuccess : exit_code::kNotCertified;
 }
 
 int certify(const CertifyArgs& a) {
@@ -161,18 +98,18 @@ int certify(const CertifyArgs& a) {
   const std::filesystem::path model_path = model_of_gains(a.gains, a.model);
   const RobotModel robot = load_model(model_path);
   const Gains gains = load_gains(a.gains, robot, {.assume_integral = a.assume_integral});
-  if (robot.n_passive == 0)
-    throw InputError({model_path.string()}, "the model has no passive coordinates: conditions (48)-(50) need a suspension");
+  require_suspension(robot);
   if (a.max_payload || a.sweep_domain) {
     if (!a.constants.empty())
       throw InputError({a.constants}, "--constants reuses the constants of one model; a sweep certifies a different one at each step");
     return sweep(robot, gains, a);
   }
   const GainsVerdict o = certify_gains(robot, gains, options_of(a), reused_constants(a.constants, robot));
-  const nlohmann::json j = result_json(o, gains, robot, a);
-  if (!a.json_out.empty()) write_output_file(a.json_out, j.dump(2) + "\n", "JSON result");
+  const nlohmann::json j =
+      report::ResultFile::to_json(o, gains, robot, {a.search.gap, a.search.time_limit, a.search.max_boxes});
+  if (!a.json_out.empty()) report::ResultFile::write(j, a.json_out);
   for (const auto& file : {a.report, a.junit})
-    if (!file.empty()) report::write_report(file, report::result_from_json(j, "the result"));
+    if (!file.empty()) report::write_report(file, report::ResultFile::from_json(j, "the result"));
   if (!a.cert.empty())
     CertificateFile::write(
         make_certificate({robot, gains, o.report, o.alpha_enclosure, o.alpha_chosen, o.conditions, o.verdict}, a.cert), a.cert);

@@ -11,6 +11,7 @@
 #include "fbv/io/input_error.hpp"
 #include "fbv/io/output_file.hpp"
 #include "fbv/region/region.hpp"
+#include "fbv/region/region_file.hpp"
 #include "fbv/report/svg_plot.hpp"
 
 namespace fbv::cli {
@@ -21,89 +22,6 @@ struct RegionArgs {
   SearchArgs search{.time_limit = 30};
   bool json = false;
 };
-
-nlohmann::json norms_json(const Norms& n) {
-  return {{"x_tilde_p", n.xp}, {"x_tilde_a", n.xa}, {"x_dot_p", n.vp}, {"x_dot_a", n.va}};
-}
-
-nlohmann::json xi_json(const XiCoefficients& k) {
-  return {{"h", k.h}, {"alpha", k.alpha}, {"q", k.q}, {"m", k.m}, {"G", k.G}};
-}
-
-nlohmann::json level_json(const LevelResult& l) {
-  return {{"level", l.level}, {"limited_by", to_string(l.limited_by)}, {"cells", l.cells},
-          {"budget_exhausted", l.budget_exhausted}};
-}
-
-nlohmann::json constants_json(const RegionConstants& c) {
-  nlohmann::json floors = nlohmann::json::array();
-  for (const auto& f : c.floors) floors.push_back({{"radius", f.radius}, {"min_lambda_min_K_s", f.K_s}, {"min_lambda_min_B_s", f.B_s}});
-  return {{"alpha", {c.alpha.lower(), c.alpha.upper()}},
-          {"lambda_max_H", c.lambda_max_H},
-          {"lambda_min_H", c.lambda_min_H},
-          {"lambda_max_K", c.lambda_max_K},
-          {"lambda_max_B", c.lambda_max_B},
-          {"lambda_min_K_P_minus_K_I_over_alpha", c.lambda_min_KPI},
-          {"lambda_min_K_D", c.lambda_min_KD},
-          {"lambda_min_K_I", c.lambda_min_KI},
-          {"lambda_max_K_I", c.lambda_max_KI},
-          {"m_tot_g", c.m_tot_g},
-          {"max_norm_g", c.max_norm_g},
-          {"k_g", c.k_g},
-          {"k_C", c.k_C},
-          {"k_K", c.k_K},
-          {"k_B", c.k_B},
-          {"k_x", c.k_x},
-          {"max_skew_K_s", c.skew_K},
-          {"max_skew_B_s", c.skew_B},
-          {"suspension_floors", floors},
-          {"passive_reach", c.passive_reach},
-          {"active_reach", std::isfinite(c.active_reach) ? nlohmann::json(c.active_reach) : nlohmann::json("unbounded")}};
-}
-
-// How far inside the active ranges the targets must be for x_a,d + x~_a to stay in D.
-double target_margin(const RegionResult& r) {
-  return rectangle(r.xi_sound, r.sound.level, {false, true, false, false}).extent.xa;
-}
-
-nlohmann::json result_json(const RegionResult& r) {
-  nlohmann::json j;
-  j["model"] = r.model;
-  j["gains"] = r.gains;
-  j["verdict"] = to_string(r.verdict);
-  j["guaranteed"] = r.guaranteed;
-  if (!r.guaranteed) j["why_not"] = r.why_not;
-  j["n_passive"] = r.n_passive;
-  j["norms"] = {"x_tilde_p", "x_tilde_a", "x_dot_p", "x_dot_a"};
-  j["xi_form"] = "h/2 (||x_dot|| + alpha ||x_tilde||)^2 + q/2 ||x_tilde||^2 + m ||x_tilde_p|| + G ||x_tilde||";
-  j["xi_paper"] = xi_json(r.xi_paper);
-  j["xi_sound"] = xi_json(r.xi_sound);
-  j["inside"] = "xi_sound(norms) + alpha/2 a_tilde^T K_I a_tilde < sound.level, ||x_tilde_p|| <= passive_reach, "
-                "||x_tilde_a|| <= active_reach (strict; a_tilde = 0: integrator preloaded with K_I^-1 g_a(x_d))";
-  j["origin_ball"] = {{"mu", r.origin.mu}, {"kappa", r.origin.kappa}, {"radius", r.origin.radius}};
-  j["sound"] = level_json(r.sound);
-  j["sound"]["proven"] = r.guaranteed;
-  j["sound"]["inner_level"] = r.sound.inner;
-  j["integral_term_zero_integrator_at_rest"] = r.integrator_from_zero;
-  j["active_target_margin"] = target_margin(r);
-  j["constants"] = constants_json(r.constants);
-  j["slices"] = nlohmann::json::array();
-  for (const auto& s : r.slices) {
-    nlohmann::json e;
-    e["slice"] = to_string(s.slice);
-    e["level"] = r.sound.level;
-    e["proven"] = r.guaranteed;
-    e["rectangle"] = {{"extent", norms_json(s.sound_rectangle.extent)}, {"inscribed", norms_json(s.sound_rectangle.inscribed)}};
-    e["paper"] = level_json(s.paper);
-    e["paper"]["proven"] = false;
-    e["paper"]["rectangle"] = {{"extent", norms_json(s.paper_rectangle.extent)},
-                               {"inscribed", norms_json(s.paper_rectangle.inscribed)}};
-    e["constants"] = j["constants"];
-    e["figure"] = fmt::format("region-{}.svg", to_string(s.slice));
-    j["slices"].push_back(e);
-  }
-  return j;
-}
 
 // The slice's curve xi = level as y(x) (xi increases in both norms), for the shaded region.
 std::vector<double> level_curve(const XiCoefficients& k, Slice s, double level, const std::vector<double>& xs,
@@ -230,7 +148,7 @@ void print_screen(const RegionResult& r, const GainsOnModel& in) {
                            r.integrator_from_zero);
   if (r.guaranteed && std::isfinite(r.constants.active_reach))
     std::cout << fmt::format("  assumes targets x_a,d at least {:.4g} (the region's ||x~_a|| extent) inside every active range\n",
-                             target_margin(r));
+                             active_target_margin(r));
   for (const auto& s : r.slices) {
     std::cout << fmt::format("slice {}: paper's construction level {:.6g} (limited by {}; not an invariance proof)\n",
                              to_string(s.slice), s.paper.level, to_string(s.paper.limited_by));
@@ -253,13 +171,12 @@ int region(const RegionArgs& a) {
   ro.time_limit_seconds = a.search.time_limit;
   if (!a.out.empty()) create_output_folder(a.out, "--out");
   const RegionResult r = compute_region(in.robot, in.gains, in.alpha_enclosure, in.report, copts, slices, ro);
-  const nlohmann::json j = result_json(r);
   if (!a.out.empty()) {
-    write_output_file(std::filesystem::path(a.out) / "region.json", j.dump(2) + "\n", "region");
+    RegionFile::write(r, std::filesystem::path(a.out) / "region.json");
     for (const auto& s : r.slices) write_figures(r, s, a.out);
   }
   if (a.json)
-    std::cout << j.dump(2) << "\n";
+    std::cout << RegionFile::to_json(r).dump(2) << "\n";
   else
     print_screen(r, in);
   if (r.guaranteed) return exit_code::kSuccess;

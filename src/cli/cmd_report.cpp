@@ -18,7 +18,7 @@ void register_report(CLI::App& app, CommandRunner& runner) {
     runner = [] {
       return guarded([] {
         for (const auto& file : outputs) report::format_of(file);  // every name checked before any file is written
-        const report::Result r = report::read_result(result);
+        const report::Result r = report::ResultFile::read(result);
         for (const auto& file : outputs) {
           report::write_report(file, r);
           std::cout << "wrote " << file << "\n";

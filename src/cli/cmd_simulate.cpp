@@ -17,8 +17,11 @@
 #include "fbv/exit_codes.hpp"
 #include "fbv/io/input_error.hpp"
 #include "fbv/io/output_file.hpp"
+#include "fbv/region/region_file.hpp"
 #include "fbv/simulate/experiment.hpp"
+#include "fbv/simulate/experiment_output.hpp"
 #include "fbv/simulate/figures.hpp"
+#include "fbv/simulate/from_region.hpp"
 #include "fbv/simulate/region_check.hpp"
 
 namespace fbv::cli {
@@ -118,80 +121,6 @@ void print_summary(const RobotModel& robot, const SimulateArgs& a, const PidCont
   std::cout << fmt::format("moves that left the domain D: {}; diverged: {}\n", s.left_domain, s.diverged);
 }
 
-nlohmann::json summary_json(const RobotModel& robot, const ExperimentSummary& s) {
-  nlohmann::json j = {{"rms_error", s.rms_error},
-                      {"settling_time", std::isnan(s.settling_time) ? nlohmann::json() : nlohmann::json(s.settling_time)},
-                      {"overshoot_percent", s.overshoot_percent},
-                      {"responses", s.responses},
-                      {"unsettled", s.unsettled},
-                      {"left_domain", s.left_domain},
-                      {"diverged", s.diverged}};
-  for (int i = 0; i < robot.n_passive; ++i) {
-    j["mean_peak_passive"][robot.coordinates[i].name] = s.mean_peak_passive[i];
-    j["max_peak_passive"][robot.coordinates[i].name] = s.max_peak_passive[i];
-  }
-  return j;
-}
-
-nlohmann::json result_json(const RobotModel& robot, const SimulateArgs& a, const PidController& controller,
-                           const std::vector<Scenario>& scenarios, const Run& r) {
-  const int np = robot.n_passive;
-  nlohmann::json j;
-  j["model"] = robot.model_file.string();
-  j["gains"] = a.gains;
-  j["alpha"] = controller.alpha;
-  j["kd_factor"] = a.detune;
-  j["time_step"] = a.time_step;
-  j["duration"] = a.duration;
-  j["seed"] = a.seed;
-  j["integrator"] = "RK4";
-  j["summary"] = summary_json(robot, r.summary);
-  j["moves"] = nlohmann::json::array();
-  for (std::size_t k = 0; k < r.results.size(); ++k) {
-    const auto& m = r.results[k];
-    nlohmann::json move = {{"diverged", m.diverged}, {"left_domain", m.left_domain}};
-    for (int i = 0; i < robot.nq(); ++i) move["start"][robot.coordinates[i].name] = scenarios[k].initial.x[i];
-    for (int i = 0; i < np; ++i) {
-      move["passive_equilibrium"][robot.coordinates[i].name] = m.passive_equilibrium[i];
-      move["peak_passive"][robot.coordinates[i].name] = m.peak_passive[i];
-    }
-    for (std::size_t q = 0; q < m.joints.size(); ++q) {
-      const auto& joint = m.joints[q];
-      move["joints"][robot.coordinates[np + q].name] = {
-          {"target", scenarios[k].target[q]},
-          {"rms_error", joint.rms_error},
-          {"settling_time", joint.settling_time ? nlohmann::json(*joint.settling_time) : nlohmann::json()},
-          {"overshoot_percent", joint.overshoot_percent}};
-    }
-    j["moves"].push_back(move);
-  }
-  return j;
-}
-
-// One file per move (every --sample-period): t, then every coordinate, its error (active: x - x_d; passive: x - x_p* at
-// the target) and a^ per active joint.
-void write_csv(const RobotModel& robot, const std::filesystem::path& dir, const std::vector<Scenario>& scenarios,
-               const std::vector<ScenarioResult>& results) {
-  const int np = robot.n_passive, n = robot.nq();
-  for (std::size_t k = 0; k < results.size(); ++k) {
-    std::string out = "t";
-    for (const auto& c : robot.coordinates) out += "," + c.name;
-    for (const auto& c : robot.coordinates) out += "," + c.name + "_error";
-    for (int j = 0; j < robot.n_active; ++j) out += ",a_hat_" + robot.coordinates[np + j].name;
-    out += "\n";
-    Eigen::VectorXd reference(n);
-    reference << results[k].passive_equilibrium, scenarios[k].target;
-    for (const auto& s : results[k].trajectory) {
-      out += fmt::format("{:.6f}", s.t);
-      for (int i = 0; i < n; ++i) out += fmt::format(",{:.9g}", s.x[i]);
-      for (int i = 0; i < n; ++i) out += fmt::format(",{:.9g}", s.x[i] - reference[i]);
-      for (int j = 0; j < robot.n_active; ++j) out += fmt::format(",{:.9g}", s.a_hat[j]);
-      out += "\n";
-    }
-    write_output_file(dir / fmt::format("move-{:02d}.csv", k + 1), out, "CSV file");
-  }
-}
-
 void write_figures(const RobotModel& robot, const SimulateArgs& a, const std::vector<Scenario>& scenarios,
                    const std::vector<ScenarioResult>& results) {
   const std::string what = a.title.empty() ? fmt::format("{}, K_D x {:g}", robot.name, a.detune) : a.title;
@@ -235,11 +164,13 @@ int simulate_command(const SimulateArgs& a) {
   const bool keep = !a.csv.empty() || !a.svg.empty();
   const Run r = run(robot, mujoco, controller, scenarios, options,
                     keep ? std::max(1L, std::lround(a.sample_period / a.time_step)) : 0);
-  if (!a.csv.empty()) write_csv(robot, a.csv, scenarios, r.results);
+  if (!a.csv.empty()) write_move_csvs(robot, a.csv, scenarios, r.results);
   if (!a.svg.empty()) write_figures(robot, a, scenarios, r.results);
   bool ok = r.summary.diverged == 0;
   nlohmann::json j;
-  if (a.json) j = result_json(robot, a, controller, scenarios, r);
+  if (a.json)
+    j = experiment_json(robot, {a.gains, a.detune, a.time_step, a.duration, a.seed}, controller, scenarios, r.results,
+                        r.summary);
   else print_summary(robot, a, controller, scenarios, r);
   if (a.check_step) {
     SimulationOptions half = options;
@@ -253,77 +184,13 @@ int simulate_command(const SimulateArgs& a) {
 // --from-region: the region sampled (read from --region-json, else computed as `fbverify region`
 // does, both slices), and its level replaced by --level when given.
 RegionResult region_of(const SimulateArgs& a) {
-  if (!a.region_json.empty()) return region_from_json(a.region_json);
+  if (!a.region_json.empty()) return RegionFile::read(a.region_json);
   const ConstantsOptions copts = constants_options(a.search, a.json);
   const GainsOnModel in = load_gains_on_model(a.gains, a.model, copts);
   RegionOptions ro;
   ro.time_limit_seconds = a.search.time_limit;
   return compute_region(in.robot, in.gains, in.alpha_enclosure, in.report, copts,
                         {Slice::kActiveRest, Slice::kPassiveRest}, ro);
-}
-
-nlohmann::json coordinates_json(const RobotModel& robot, const Eigen::VectorXd& v, int first) {
-  nlohmann::json j;
-  for (Eigen::Index i = 0; i < v.size(); ++i) j[robot.coordinates[first + i].name] = v[i];
-  return j;
-}
-
-nlohmann::json region_summary_json(const RegionResult& r, const SamplingRegion& s) {
-  nlohmann::json j = {{"model", r.model}, {"gains", r.gains}, {"guaranteed", r.guaranteed}, {"sound_level", r.sound.level},
-                      {"sampled_level", s.region.sound.level}, {"proven", s.proven}};
-  if (!r.guaranteed) j["why_not"] = r.why_not;
-  return j;
-}
-
-nlohmann::json trajectory_json(const RobotModel& robot, std::size_t index, const RegionTrajectory& t) {
-  const ClosedLoopState& s = t.sample.initial;
-  return {{"index", index},
-          {"slice", to_string(t.sample.slice)},
-          {"x", coordinates_json(robot, s.x, 0)},
-          {"x_dot", coordinates_json(robot, s.xd, 0)},
-          {"a_hat", coordinates_json(robot, s.a_hat, robot.n_passive)},
-          {"V0", t.lyapunov.initial},
-          {"V_final", t.lyapunov.final},
-          {"max_step_increase", t.lyapunov.max_step_increase},
-          {"V_max_after_start", t.lyapunov.max_after_start},
-          {"time_of_max", t.lyapunov.time_of_max},
-          {"relative_increase", t.lyapunov.relative_increase},
-          {"V_ok", t.lyapunov.ok},
-          {"final_position_error", t.final_position_error},
-          {"final_velocity", t.final_velocity},
-          {"converged", t.converged},
-          {"diverged", t.diverged}};
-}
-
-struct SliceSummary {
-  int samples = 0, converged = 0, counterexamples = 0;
-  double max_relative_increase = -std::numeric_limits<double>::infinity();
-  double max_step_increase = -std::numeric_limits<double>::infinity(), max_final_fraction = 0;
-  double max_final_position_error = 0, max_final_velocity = 0;
-};
-
-SliceSummary summarize_slice(const std::vector<RegionTrajectory>& results, Slice slice) {
-  SliceSummary s;
-  for (const auto& r : results) {
-    if (r.sample.slice != slice) continue;
-    ++s.samples;
-    s.converged += r.converged;
-    s.counterexamples += r.counterexample();
-    s.max_relative_increase = std::fmax(s.max_relative_increase, r.lyapunov.relative_increase);
-    s.max_step_increase = std::fmax(s.max_step_increase, r.lyapunov.max_step_increase);
-    s.max_final_fraction = std::fmax(s.max_final_fraction, r.lyapunov.final / r.lyapunov.initial);
-    s.max_final_position_error = std::fmax(s.max_final_position_error, r.final_position_error);
-    s.max_final_velocity = std::fmax(s.max_final_velocity, r.final_velocity);
-  }
-  return s;
-}
-
-// The trajectory that came closest to violating V(t) <= V(0).
-std::size_t worst_of(const std::vector<RegionTrajectory>& results) {
-  std::size_t worst = 0;
-  for (std::size_t k = 0; k < results.size(); ++k)
-    if (!(results[k].lyapunov.relative_increase <= results[worst].lyapunov.relative_increase)) worst = k;
-  return worst;
 }
 
 std::string trajectory_line(const RobotModel& robot, std::size_t index, const RegionTrajectory& t) {
@@ -353,87 +220,47 @@ int from_region_command(const SimulateArgs& a) {
   const RobotModel robot = load_model(model_of_gains(a.gains, a.model));
   if (robot.n_active == 0) throw InputError({robot.model_file.string()}, "the model has no active joints to move");
   const PidController controller = pid_controller(load_gains(a.gains, robot), arm_start(robot));
-  const RegionResult region = region_of(a);
-  if (std::fabs(region.xi_sound.alpha - controller.alpha) > 1e-9 * controller.alpha)
-    throw InputError({a.region_json.empty() ? a.gains : a.region_json},
-                     fmt::format("the region is for alpha {:g}, the gains have {:g}: compute the region for these gains",
-                                 region.xi_sound.alpha, controller.alpha));
-  const SamplingRegion sampled = sampling_region(region, a.level);
-  nlohmann::json j = {{"model", robot.model_file.string()}, {"gains", a.gains}, {"alpha", controller.alpha},
-                      {"region", region_summary_json(region, sampled)}};
-  if (!sampled.proven && a.level <= 0) {
-    j["checked"] = false;
-    if (a.json)
-      std::cout << j.dump(2) << "\n";
-    else
-      std::cout << fmt::format("region: NOT GUARANTEED: {}\nnothing sampled: there is no proven region to check; "
-                               "--level C samples the sublevel set at C anyway (not a proven region)\n",
-                               region.why_not);
-    return exit_code::kInconclusive;
-  }
-  const LyapunovFunction v(robot, controller);
-  const std::vector<RegionSample> samples = sample_region(robot, sampled, v, a.from_region, a.seed);
-  const MujocoModel mujoco(robot);
-  RegionCheckOptions options;
-  options.simulation.time_step = a.time_step;
-  options.simulation.duration = a.duration;
-  const std::vector<RegionTrajectory> results = check_region_samples(robot, mujoco, controller, v, samples, options);
-  const int np = robot.n_passive;
-  std::vector<std::size_t> counterexamples;
-  for (std::size_t k = 0; k < results.size(); ++k)
-    if (results[k].counterexample()) counterexamples.push_back(k);
-  const std::size_t worst = worst_of(results);
-  const std::array<Slice, 2> slices{Slice::kActiveRest, Slice::kPassiveRest};
+  FromRegionOptions options{.samples = a.from_region, .seed = a.seed, .level = a.level, .check = {}};
+  options.check.simulation.time_step = a.time_step;
+  options.check.simulation.duration = a.duration;
+  const FromRegionCheck c =
+      check_from_region(robot, controller, region_of(a), a.region_json.empty() ? a.gains : a.region_json, options);
   if (a.json) {
-    j["checked"] = true;
-    j["target"] = coordinates_json(robot, controller.target, np);
-    j["base_equilibrium"] = coordinates_json(robot, v.equilibrium().head(np), 0);
-    j["samples"] = results.size();
-    j["seed"] = a.seed;
-    j["duration"] = a.duration;
-    j["time_step"] = a.time_step;
-    j["tolerance"] = {{"V_relative", options.lyapunov.relative}, {"V_absolute", options.lyapunov.absolute},
-                      {"converged_V_fraction", options.convergence.fraction}};
-    for (Slice slice : slices) {
-      const SliceSummary s = summarize_slice(results, slice);
-      j["slices"].push_back({{"slice", to_string(slice)}, {"samples", s.samples}, {"converged", s.converged},
-                             {"counterexamples", s.counterexamples}, {"max_relative_increase", s.max_relative_increase},
-                             {"max_step_increase", s.max_step_increase}, {"max_final_V_fraction", s.max_final_fraction},
-                             {"max_final_position_error", s.max_final_position_error},
-                             {"max_final_velocity", s.max_final_velocity}});
-    }
-    j["worst"] = trajectory_json(robot, worst, results[worst]);
-    j["counterexamples"] = nlohmann::json::array();
-    for (std::size_t k : counterexamples) j["counterexamples"].push_back(trajectory_json(robot, k, results[k]));
-    std::cout << j.dump(2) << "\n";
+    std::cout << from_region_json(robot, a.gains, controller, c, options).dump(2) << "\n";
+  } else if (!c.checked) {
+    std::cout << fmt::format("region: NOT GUARANTEED: {}\nnothing sampled: there is no proven region to check; "
+                             "--level C samples the sublevel set at C anyway (not a proven region)\n",
+                             c.region.why_not);
   } else {
-    print_region_header(region, sampled);
+    const int np = robot.n_passive;
+    const RegionCheckOptions& check = options.check;
+    print_region_header(c.region, c.sampled);
     std::cout << fmt::format("model {}, gains {}: alpha {:g}; target{}, base equilibrium{}; a~(0) = 0 (a^ = K_I^-1 g_a(x_d))\n",
-                             robot.name, a.gains, controller.alpha, joint_values(robot, controller.target, np),
-                             joint_values(robot, v.equilibrium().head(np), 0));
+                             robot.name, a.gains, controller.alpha, joint_values(robot, c.target, np),
+                             joint_values(robot, c.base_equilibrium, 0));
     std::cout << fmt::format("{} initial states (seed {}), RK4 step {:g} s, {:g} s each; V (15) must stay <= V(0) + {:g} |V(0)| "
                              "+ {:g}; converged: V(T) <= {:g} V(0) (V - V(x_d) throughout)\n\n",
-                             results.size(), a.seed, a.time_step, a.duration, options.lyapunov.relative,
-                             options.lyapunov.absolute, options.convergence.fraction);
+                             c.trajectories.size(), a.seed, a.time_step, a.duration, check.lyapunov.relative,
+                             check.lyapunov.absolute, check.convergence.fraction);
     std::cout << fmt::format("{:<13} {:>7} {:>9} {:>15} {:>20} {:>19} {:>12} {:>16}\n", "slice", "samples", "converged",
                              "counterexamples", "max (V(t)-V(0))/V(0)", "max step dV / V(0)", "max V(T)/V(0)",
                              "max final ||x~||");
-    for (Slice slice : slices) {
-      const SliceSummary s = summarize_slice(results, slice);
-      std::cout << fmt::format("{:<13} {:>7} {:>9} {:>15} {:>20.3g} {:>19.3g} {:>12.3g} {:>16.3g}\n", to_string(slice),
+    for (const SliceSummary& s : c.slices)
+      std::cout << fmt::format("{:<13} {:>7} {:>9} {:>15} {:>20.3g} {:>19.3g} {:>12.3g} {:>16.3g}\n", to_string(s.slice),
                                s.samples, s.converged, s.counterexamples, s.max_relative_increase, s.max_step_increase,
                                s.max_final_fraction, s.max_final_position_error);
-    }
-    std::cout << "\nworst case (largest V(t > 0) relative to V(0)):\n" << trajectory_line(robot, worst, results[worst]) << "\n";
-    if (counterexamples.empty())
+    std::cout << "\nworst case (largest V(t > 0) relative to V(0)):\n"
+              << trajectory_line(robot, c.worst, c.trajectories[c.worst]) << "\n";
+    if (c.counterexamples.empty())
       std::cout << "no counterexample\n";
     else {
-      std::cout << fmt::format("{} COUNTEREXAMPLE{} (initial states):\n", counterexamples.size(),
-                               counterexamples.size() == 1 ? "" : "S");
-      for (std::size_t k : counterexamples) std::cout << trajectory_line(robot, k, results[k]) << "\n";
+      std::cout << fmt::format("{} COUNTEREXAMPLE{} (initial states):\n", c.counterexamples.size(),
+                               c.counterexamples.size() == 1 ? "" : "S");
+      for (std::size_t k : c.counterexamples) std::cout << trajectory_line(robot, k, c.trajectories[k]) << "\n";
     }
   }
-  return counterexamples.empty() ? exit_code::kSuccess : exit_code::kNotCertified;
+  if (!c.checked) return exit_code::kInconclusive;
+  return c.counterexamples.empty() ? exit_code::kSuccess : exit_code::kNotCertified;
 }
 
 }  // namespace

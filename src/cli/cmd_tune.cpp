@@ -15,6 +15,7 @@
 #include "fbv/constants/constants_json.hpp"
 #include "fbv/io/input_error.hpp"
 #include "fbv/io/output_file.hpp"
+#include "fbv/report/result_file.hpp"
 #include "fbv/report/tune_figures.hpp"
 #include "fbv/version.hpp"
 
@@ -35,18 +36,9 @@ constexpr const char* kKiRule = "k_I = alpha (alpha^2 lambda_max(H) + k_g): the 
                                 "of K_P's bound as the proportional part";
 
 
-const char* to_string(AlphaRangeStatus s) {
-  switch (s) {
-    case AlphaRangeStatus::kProven: return "proven";
-    case AlphaRangeStatus::kEmpty: return "empty";
-    case AlphaRangeStatus::kUndecided: return "undecided";
-  }
-  return "?";
-}
-
 nlohmann::json tuning_json(const Tuning& t, const ConstantsReport& report) {
   nlohmann::json j;
-  j["alpha_range"] = alpha_range_json(t.range);
+  j["alpha_range"] = report::alpha_range_json(t.range);
   j["alpha_range"]["status"] = to_string(t.status);
   if (!t.why.empty()) j["alpha_range"]["why"] = t.why;
   if (t.status == AlphaRangeStatus::kProven) {
@@ -119,8 +111,7 @@ int tune_command(const TuneArgs& a) {
     if (!file.empty()) require_output_folder_of(file);
   if (!a.figures.empty()) create_output_folder(a.figures, "--figures");
   const RobotModel robot = load_model(a.model);
-  if (robot.n_passive == 0)
-    throw InputError({a.model}, "the model has no passive coordinates: conditions (48)-(50) need a suspension");
+  require_suspension(robot);
   // Only what (45)-(50) read, as --certify: tuning never needs k_C, lambda_min_H, max_norm_g or k_B.
   const ConstantsReport report =
       compute_constants(robot, constants_options(a.search, a.json), constants_the_conditions_use(),

@@ -137,23 +137,12 @@ ConstantsOptions constants_options(const SearchArgs& a, bool json) {
   return o;
 }
 
-nlohmann::json interval_json(const Interval& x) { return nlohmann::json::array({x.lower(), x.upper()}); }
-
-nlohmann::json alpha_range_json(const AlphaRange& range) {
-  return {{"lower", interval_json(range.lower)},
-          {"upper", interval_json(range.upper)},
-          {"K_minus_k", interval_json(range.stiffness_room)},
-          {"c2_minus_4b", interval_json(range.discriminant)},
-          {"proven", range.exists ? nlohmann::json::array({range.lower.upper(), range.upper.lower()}) : nlohmann::json()}};
-}
-
 GainsOnModel load_gains_on_model(const std::string& gains_file, const std::string& model_file,
                                  const ConstantsOptions& options) {
   const std::filesystem::path model_path = model_of_gains(gains_file, model_file);
   GainsOnModel g{load_model(model_path), {}, {}, 1.0, Interval(1.0), false};
   g.gains = load_gains(gains_file, g.robot);
-  if (g.robot.n_passive == 0)
-    throw InputError({model_path.string()}, "the model has no passive coordinates: conditions (48)-(50) need a suspension");
+  require_suspension(g.robot);
   g.report = compute_constants(g.robot, options);
   const AlphaOfGains alpha = alpha_of_gains(condition_constants(g.report), g.gains);
   g.alpha = alpha.alpha;

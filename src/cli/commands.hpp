@@ -58,13 +58,6 @@ struct GainsOnModel {
 GainsOnModel load_gains_on_model(const std::string& gains_file, const std::string& model_file,
                                  const ConstantsOptions& options);
 
-// [lower, upper], the JSON form of every enclosure fbverify prints.
-nlohmann::json interval_json(const Interval& x);
-// The range (50), as `certify --json` and `tune --json` give it: the enclosures of its ends
-// (`lower`, `upper`), of K - k and c^2 - 4b, and the open interval proven to lie inside it
-// (`proven`, null when the range is not certainly non-empty).
-nlohmann::json alpha_range_json(const AlphaRange& range);
-
 // The model file loaded as every command loads it: its warnings on stderr (one line each, file
 // and line first), or, with `--strict`, the first warning an InputError (exit 3).
 RobotModel load_model(const std::filesystem::path& model_file);

@@ -5,7 +5,7 @@ namespace fbv {
 nlohmann::json constants_to_json(const ConstantsReport& report) {
   nlohmann::json j;
   j["model"] = report.model;
-  for (const auto& [name, range] : report.domain) j["domain"][name] = {range.lower(), range.upper()};
+  for (const auto& [name, range] : report.domain) j["domain"][name] = interval_json(range);
   for (const auto& c : report.constants) {
     nlohmann::json& e = j["constants"][c.name];
     e["lower"] = c.lower;
@@ -26,5 +26,7 @@ nlohmann::json constants_to_json(const ConstantsReport& report) {
   }
   return j;
 }
+
+nlohmann::json interval_json(const Interval& x) { return nlohmann::json::array({x.lower(), x.upper()}); }
 
 }  // namespace fbv

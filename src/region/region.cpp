@@ -571,4 +571,8 @@ RegionResult compute_region(const RobotModel& robot, const Gains& gains, const I
   return r;
 }
 
+double active_target_margin(const RegionResult& r) {
+  return rectangle(r.xi_sound, r.sound.level, {false, true, false, false}).extent.xa;
+}
+
 }  // namespace fbv

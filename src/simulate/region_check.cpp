@@ -4,14 +4,12 @@
 #include <tbb/parallel_for.h>
 
 #include <cmath>
-#include <fstream>
-#include <nlohmann/json.hpp>
+#include <limits>
 #include <random>
 
 #include "fbv/dynamics/potential_energy.hpp"
 #include "fbv/dynamics/robot_quantities.hpp"
 #include "fbv/io/input_error.hpp"
-#include "fbv/io/input_file.hpp"
 #include "fbv/simulate/experiment.hpp"
 
 namespace fbv {
@@ -105,30 +103,6 @@ SamplingRegion sampling_region(const RegionResult& region, double level) {
     s.region.guaranteed = true;
   }
   return s;
-}
-
-RegionResult region_from_json(const std::filesystem::path& file) {
-  const std::string text = read_input_file(file, kMaxModelFileBytes, "region file (the region.json of `fbverify region --out`)");
-  try {
-    const nlohmann::json j = nlohmann::json::parse(text);
-    RegionResult r;
-    r.model = j.at("model").get<std::string>();
-    r.gains = j.at("gains").get<std::string>();
-    r.n_passive = j.at("n_passive").get<int>();
-    r.guaranteed = j.at("guaranteed").get<bool>();
-    r.why_not = j.value("why_not", "");
-    const auto& k = j.at("xi_sound");
-    r.xi_sound = {k.at("h").get<double>(), k.at("alpha").get<double>(), k.at("q").get<double>(),
-                  k.at("m").get<double>(), k.at("G").get<double>()};
-    r.sound.level = j.at("sound").at("level").get<double>();
-    const auto& c = j.at("constants");
-    r.constants.passive_reach = c.at("passive_reach").get<double>();
-    const auto& active = c.at("active_reach");
-    r.constants.active_reach = active.is_number() ? active.get<double>() : std::numeric_limits<double>::infinity();
-    return r;
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError({file.string()}, std::string("not a region.json of `fbverify region`: ") + e.what());
-  }
 }
 
 std::vector<RegionSample> sample_region(const RobotModel& robot, const SamplingRegion& region,

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "certify/example_constants.hpp"
+#include "fbv/io/input_error.hpp"
 
 namespace fbv {
 namespace {
@@ -212,6 +213,20 @@ TEST(Conditions, ChosenAlphaLiesInsideTheProvenRange) {
   ASSERT_TRUE(suspension_alpha);
   EXPECT_GT(*suspension_alpha, range.lower.upper());
   EXPECT_LT(*suspension_alpha, range.upper.lower());
+}
+
+TEST(Conditions, AModelWithoutSuspensionIsBadInputNamingItsFile) {
+  RobotModel arm;
+  arm.model_file = "models/fixed-arm.yaml";
+  arm.n_passive = 0;
+  try {
+    require_suspension(arm);
+    FAIL() << "a model without passive coordinates was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("models/fixed-arm.yaml"), std::string::npos) << e.what();
+  }
+  arm.n_passive = 1;
+  EXPECT_NO_THROW(require_suspension(arm));
 }
 
 }  // namespace

@@ -22,12 +22,6 @@ struct Run {
 
 inline std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
 
-inline std::string read_all(const std::filesystem::path& file) {
-  std::ostringstream s;
-  s << std::ifstream(file).rdbuf();
-  return s.str();
-}
-
 // Runs `fbverify <arguments>` with stdout and stderr captured in files of `dir`.
 inline Run run_fbverify(const ScratchDir& dir, const std::string& arguments) {
   const auto out = dir.path() / "stdout.txt", err = dir.path() / "stderr.txt";

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iostream>
 #include <random>
+#include <sstream>
 #include <string>
 #include <string_view>
 
@@ -85,6 +86,13 @@ class ScratchDir {
  private:
   std::filesystem::path path_;
 };
+
+// A file's bytes ("" when it cannot be read: the assertions on its content then fail).
+inline std::string read_all(const std::filesystem::path& file) {
+  std::ostringstream s;
+  s << std::ifstream(file, std::ios::binary).rdbuf();
+  return s.str();
+}
 
 // `text` with its only occurrence of `from` replaced by `to` (a test's one deliberate defect;
 // failing loudly if the base text changed and the defect would silently not be there).

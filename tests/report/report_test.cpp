@@ -75,7 +75,7 @@ nlohmann::json result_json(const std::array<Truth, 6>& truths) {
   return j;
 }
 
-Result result_of(const std::array<Truth, 6>& truths) { return report::result_from_json(result_json(truths), "test"); }
+Result result_of(const std::array<Truth, 6>& truths) { return report::ResultFile::from_json(result_json(truths), "test"); }
 
 constexpr auto H = Truth::kHolds, V = Truth::kViolated, U = Truth::kUndecided;
 
@@ -103,7 +103,7 @@ TEST(Report, VerdictSentenceSaysWhatTheVerdictMeans) {
 
   nlohmann::json unproven = result_json({H, H, H, U, H, H});
   unproven["constants"]["k_x"]["status"] = "not_proven";
-  const std::string unproven_sentence = report::verdict_sentence(report::result_from_json(unproven, "test"));
+  const std::string unproven_sentence = report::verdict_sentence(report::ResultFile::from_json(unproven, "test"));
   EXPECT_NE(unproven_sentence.find("k_x is not proven"), std::string::npos) << unproven_sentence;
   EXPECT_NE(unproven_sentence.find("; tighten k_g"), std::string::npos) << unproven_sentence;  // the other bounds still count
 
@@ -184,7 +184,7 @@ TEST(Report, EscapesTextFromInputFiles) {
   j["lint"].push_back({{"file", "gains<1>.yaml"}, {"line", 7}, {"severity", "warning"}, {"message", "odd <&\"> here\x01"}});
   j["conditions"][0]["statement"] = "<script>alert('x')</script> | *not bold*";
   j["model"] = "arm<b>";
-  const Result r = report::result_from_json(j, "test");
+  const Result r = report::ResultFile::from_json(j, "test");
 
   const std::string html = html_of(r);
   EXPECT_NE(html.find("<li>gains&lt;1&gt;.yaml:7: warning: odd &lt;&amp;&quot;&gt; here</li>"), std::string::npos);
@@ -325,7 +325,7 @@ TEST(Report, ReadsNullAsAnUnboundedSideAndOldResults) {
   c["margin"] = {nullptr, 1.0};
   c.erase("uses");
   j["conditions"] = {c};
-  const Result r = report::result_from_json(j, "old.json");  // no constants, domain, lint, ... : still a result
+  const Result r = report::ResultFile::from_json(j, "old.json");  // no constants, domain, lint, ... : still a result
   EXPECT_EQ(r.conditions[0].threshold.lower, -kInf);
   EXPECT_EQ(r.conditions[0].threshold.upper, kInf);
   EXPECT_EQ(report::format_bounds(r.conditions[0].margin), "[-∞, 1]");
@@ -339,13 +339,13 @@ TEST(Report, RejectsWhatIsNotAResultOrAReportName) {
   for (const char* key : {"verdict", "alpha", "conditions"}) {
     nlohmann::json broken = j;
     broken.erase(key);
-    EXPECT_THROW(report::result_from_json(broken, "x.json"), InputError) << key;
+    EXPECT_THROW(report::ResultFile::from_json(broken, "x.json"), InputError) << key;
   }
   j["conditions"][2]["truth"] = "maybe";
-  EXPECT_THROW(report::result_from_json(j, "x.json"), InputError);
+  EXPECT_THROW(report::ResultFile::from_json(j, "x.json"), InputError);
   j["conditions"][2]["truth"] = "holds";
   j["conditions"][2]["margin"] = {1.0};
-  EXPECT_THROW(report::result_from_json(j, "x.json"), InputError);
+  EXPECT_THROW(report::ResultFile::from_json(j, "x.json"), InputError);
 
   EXPECT_EQ(report::format_of("a/b.md"), report::Format::kMarkdown);
   EXPECT_EQ(report::format_of("b.html"), report::Format::kHtml);

@@ -9,6 +9,7 @@
 #include "fbv/certify/gains.hpp"
 #include "fbv/dynamics/robot_quantities.hpp"
 #include "fbv/io/input_error.hpp"
+#include "fbv/region/region_file.hpp"
 #include "fbv/simulate/experiment.hpp"
 #include "model/test_models.hpp"
 
@@ -21,9 +22,11 @@ struct Planar {
                                             Eigen::Vector2d(0.3, -0.7));
 };
 
-// The region of `fbverify region` on these gains (written by its --out; not guaranteed).
+// The region of these gains, not guaranteed at this budget (lambda_min(H) is not proven positive):
+// `fbverify region models/planar/gains-paper-tuned.yaml --model models/planar/model-pitch-1.4.yaml
+// --time-limit 0 --max-boxes 4000 --out DIR` wrote it.
 RegionResult planar_region() {
-  return region_from_json(source_dir() / "tests/simulate/data/planar-pitch-1.4-region.json");
+  return RegionFile::read(source_dir() / "tests/simulate/data/planar-pitch-1.4-region.json");
 }
 
 // V - V(x_d) from MuJoCo's kinetic and potential energies: 1/2 v^T H v = E(x, v) - E(x, 0),

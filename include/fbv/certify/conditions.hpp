@@ -59,6 +59,9 @@ struct ConditionConstants {
   std::string missing;
 };
 ConditionConstants condition_constants(const ConstantsReport& report);
+// (48)-(50) are about a suspension: an InputError naming the model file when it has no passive
+// coordinates.
+void require_suspension(const RobotModel& robot);
 // What (45)-(50) need: `--certify` computes these only (k_C, lambda_min_H, max_norm_g, k_B and
 // the maxima of K_s, B_s enter the region estimate (59)-(60), not the conditions).
 const std::vector<std::string>& constants_the_conditions_use();

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -52,5 +53,32 @@ SweepResult largest_certified(double lo, double hi, double tolerance, const std:
 
 // The robot whose payload mass range is [its lower end, m] (COM box and inertia bound kept).
 RobotModel with_payload_mass_up_to(const RobotModel& robot, double m);
+
+// What `certify --max-payload` and `--sweep-domain` search: the payload mass range's upper end,
+// from its lower end up to the declared one, or a factor s on the passive box about the rest
+// point, in (0, sweep_max].
+enum class SweptParameter { kPayloadMass, kDomainScale };
+struct ParameterSweep {
+  SweptParameter parameter = SweptParameter::kDomainScale;
+  double lo = 0, hi = 1, tolerance = 0.01;
+  const char* what() const;  // "payload mass upper end (kg)", "passive domain scale s"
+};
+// `tolerance` 0: 1% of the range. Throws InputError naming the model file when a payload sweep
+// has no payload mass range to sweep.
+ParameterSweep parameter_sweep(const RobotModel& robot, SweptParameter parameter, double sweep_max, double tolerance);
+
+struct ParameterSweepResult {
+  SweepResult sweep;
+  bool all_certified = false;  // the range's upper end certifies
+  std::string limited_by;      // the conditions that fail at first_failing
+  double seconds = 0;
+};
+// Each step certifies the robot at that value from scratch; on_step sees every step as it ends.
+ParameterSweepResult sweep_certification(const RobotModel& robot, const Gains& gains, const ParameterSweep& sweep,
+                                         const ConstantsOptions& options,
+                                         const std::function<void(const SweepStep&)>& on_step = {});
+// `certify --max-payload --json` / `--sweep-domain --json`: {sweep, certified, first_failing
+// (null when everything certified), limited_by, steps, seconds}.
+nlohmann::json sweep_json(const ParameterSweep& sweep, const ParameterSweepResult& r);
 
 }  // namespace fbv

@@ -43,6 +43,7 @@ struct TuneRequest {
 };
 
 enum class AlphaRangeStatus { kProven, kEmpty, kUndecided };
+const char* to_string(AlphaRangeStatus s);  // "proven", "empty", "undecided"
 
 struct Tuning {
   AlphaRange range;

@@ -9,4 +9,7 @@ namespace fbv {
 
 nlohmann::json constants_to_json(const ConstantsReport& report);
 
+// [lower, upper], the JSON form of every enclosure fbverify prints.
+nlohmann::json interval_json(const Interval& x);
+
 }  // namespace fbv

@@ -184,6 +184,10 @@ bool inside_region(const RegionResult& r, const Eigen::VectorXd& x_tilde, const 
 
 // Everything above for a model and gains, given the certified constants; the floors are
 // computed here (B&B over balls of the passive domain).
+// How far inside the active ranges the targets must be for x_a,d + x~_a to stay in D: the
+// region's ||x~_a|| extent.
+double active_target_margin(const RegionResult& r);
+
 RegionResult compute_region(const RobotModel& robot, const Gains& gains, const Interval& alpha,
                             const ConstantsReport& report, const ConstantsOptions& constants_options,
                             const std::vector<Slice>& slices, const RegionOptions& options);

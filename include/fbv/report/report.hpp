@@ -1,6 +1,6 @@
 // Reports of a certification (`fbverify --certify ... --report FILE`, `fbverify report RESULT.json`):
-// Markdown, one self-contained HTML file, and JUnit XML for CI. Every report is rendered from the
-// result JSON that `--certify --json-out` writes, so a saved result can be rendered later. The
+// Markdown, one self-contained HTML file, and JUnit XML for CI. Every report is rendered from a
+// Result, the result JSON as ResultFile reads it, so a saved result can be rendered later. The
 // Markdown and HTML reports are one Document (sections in a fixed order: verdict, conditions,
 // constants, lint, figures, domain, assumptions, inputs) written out twice; text from input files
 // is escaped by the writers, never by the Document.
@@ -14,61 +14,10 @@
 #include <vector>
 
 #include "fbv/certify/conditions.hpp"
+#include "fbv/report/result_file.hpp"
 #include "fbv/report/xml_escape.hpp"
 
 namespace fbv::report {
-
-// An enclosure read back from JSON, where infinities are written as null.
-struct Bounds {
-  double lower = 0, upper = 0;
-};
-
-struct ConditionRow {
-  std::string id, statement, advice;
-  Truth truth = Truth::kUndecided;
-  bool decides = true;
-  Bounds value, threshold, margin;
-  std::vector<std::string> uses;  // the constants it depends on
-};
-
-struct ConstantRow {
-  std::string name, sense, status, note;  // status: gap_reached, budget_exhausted, not_proven
-  Bounds enclosure;
-  std::vector<std::pair<std::string, double>> witness;
-  double relative_gap() const;
-};
-
-struct LintRow {
-  std::string file, severity, message;
-  int line = 0;
-  std::string text() const;  // file:line: severity: message
-};
-
-// The result of one certification, as `--certify --json` prints it. Keys added after the first
-// release (tool_version, model, files, hashes, search, assumptions, uses) are optional, so older
-// results still render.
-struct Result {
-  Verdict verdict = Verdict::kInconclusive;
-  double alpha = 0;
-  bool alpha_chosen = false;
-  std::string tool_version, model, model_file, gains_file;
-  std::vector<std::pair<std::string, std::string>> sha256;  // input file -> hash
-  double relative_gap = 0, time_limit_seconds = 0;           // 0: unknown
-  std::vector<ConditionRow> conditions;
-  std::vector<ConstantRow> constants;
-  std::vector<std::pair<std::string, Bounds>> domain;
-  std::vector<LintRow> lint;
-  std::vector<std::string> assumptions;
-};
-
-// `source` names the JSON in error messages. Throws InputError when a required key is missing or
-// has the wrong type.
-Result result_from_json(const nlohmann::json& j, const std::string& source);
-Result read_result(const std::filesystem::path& file);
-
-// What every certificate rests on besides the constants: the transcendental functions, the
-// symmetric part in quadratic forms, the declared domain. Written into the result JSON.
-std::vector<std::string> certification_assumptions();
 
 // One sentence a controls engineer reads first: certified; not certified (a sufficient condition
 // is violated for sure, which does not prove instability); or inconclusive, and which bound to

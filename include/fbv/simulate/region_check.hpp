@@ -18,7 +18,6 @@
 #pragma once
 
 #include <cstdint>
-#include <filesystem>
 #include <span>
 #include <vector>
 
@@ -93,11 +92,6 @@ struct SamplingRegion {
 };
 // The region as computed; `level` > 0 replaces its level (not proven above the sound level).
 SamplingRegion sampling_region(const RegionResult& region, double level = 0);
-
-// The fields of `fbverify region --json` / region.json a sampler needs (model, gains,
-// n_passive, guaranteed, why_not, xi_sound, sound.level, passive and active reach). Throws
-// InputError naming the missing field.
-RegionResult region_from_json(const std::filesystem::path& file);
 
 struct RegionSample {
   Slice slice;

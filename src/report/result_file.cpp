@@ -1,14 +1,17 @@
-// Reading a certification result back from its JSON, and writing reports to files.
+// The result JSON: written from a verdict, read back into a Result.
 #include <cmath>
 #include <limits>
 #include <sstream>
 
 #include "fbv/bnb/maximize.hpp"
+#include "fbv/certify/certificate.hpp"
+#include "fbv/constants/constants_json.hpp"
 #include "fbv/core/interval.hpp"
 #include "fbv/io/input_error.hpp"
 #include "fbv/io/input_file.hpp"
 #include "fbv/io/output_file.hpp"
-#include "fbv/report/report.hpp"
+#include "fbv/report/result_file.hpp"
+#include "fbv/version.hpp"
 
 namespace fbv::report {
 namespace {
@@ -33,6 +36,10 @@ Enum parse_enum(const std::string& text, const Enum (&values)[N], const char* wh
 std::string text_or_empty(const nlohmann::json& j, const char* key) { return j.contains(key) ? j[key].get<std::string>() : ""; }
 
 Result parse(const nlohmann::json& j) {
+  if (j.contains("format_version") && j["format_version"].get<int>() > ResultFile::kFormatVersion)
+    throw std::invalid_argument("format_version " + std::to_string(j["format_version"].get<int>()) +
+                                " is newer than this fbverify's " + std::to_string(ResultFile::kFormatVersion) +
+                                ": render it with the fbverify that wrote it");
   Result r;
   r.verdict = parse_enum(j.at("verdict").get<std::string>(),
                          {Verdict::kCertified, Verdict::kNotCertified, Verdict::kInconclusive}, "verdict");
@@ -82,8 +89,6 @@ Result parse(const nlohmann::json& j) {
   return r;
 }
 
-void write_text(const std::filesystem::path& file, const std::string& text) { write_output_file(file, text, "report"); }
-
 }  // namespace
 
 std::string LintRow::text() const { return file + ":" + std::to_string(line) + ": " + severity + ": " + message; }
@@ -93,7 +98,7 @@ double ConstantRow::relative_gap() const {
   return bnb::relative_gap(enclosure.lower, enclosure.upper);
 }
 
-Result result_from_json(const nlohmann::json& j, const std::string& source) {
+Result ResultFile::from_json(const nlohmann::json& j, const std::string& source) {
   try {
     return parse(j);
   } catch (const std::exception& e) {  // nlohmann's type and key errors, and ours
@@ -102,11 +107,67 @@ Result result_from_json(const nlohmann::json& j, const std::string& source) {
   }
 }
 
-Result read_result(const std::filesystem::path& file) {
+Result ResultFile::read(const std::filesystem::path& file) {
   const std::string text = read_input_file(file, kMaxCertificateFileBytes, "result file");
   const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
   if (j.is_discarded()) throw InputError({file.string()}, "malformed JSON: expected the output of `fbverify --certify --json`");
-  return result_from_json(j, file.string());
+  return from_json(j, file.string());
+}
+
+nlohmann::json ResultFile::to_json(const GainsVerdict& v, const Gains& gains, const RobotModel& robot,
+                                   const ResultSearch& search) {
+  nlohmann::json j;
+  j["format_version"] = kFormatVersion;
+  j["verdict"] = to_string(v.verdict);
+  j["tool_version"] = kVersion;
+  j["model"] = robot.name;
+  j["model_file"] = robot.model_file.string();
+  j["gains_file"] = gains.file.string();
+  for (const auto& f : robot.input_files) j["inputs"]["sha256"][f.string()] = sha256_of_file(f);
+  j["inputs"]["sha256"][gains.file.string()] = sha256_of_file(gains.file);
+  j["search"] = {{"relative_gap", search.relative_gap},
+                 {"time_limit_seconds", search.time_limit_seconds},
+                 {"max_boxes", search.max_boxes}};
+  j["assumptions"] = certification_assumptions();
+  j["alpha"] = v.alpha;
+  j["alpha_chosen_by_fbverify"] = v.alpha_chosen;
+  // The range (50) itself, so that a CI gate can place another alpha without parsing advice text.
+  j["alpha_range"] = alpha_range_json(v.alpha_range);
+  j["conditions"] = nlohmann::json::array();
+  for (const auto& r : v.conditions) {
+    nlohmann::json c;
+    c["id"] = to_string(r.id);
+    c["statement"] = r.statement;
+    c["holds"] = r.truth == Truth::kHolds ? nlohmann::json(true) : r.truth == Truth::kViolated ? nlohmann::json(false) : nlohmann::json();
+    c["truth"] = to_string(r.truth);
+    c["decides"] = r.decides;
+    c["value"] = interval_json(r.value);
+    c["threshold"] = interval_json(r.threshold);
+    c["margin"] = interval_json(r.margin);
+    if (r.truth != Truth::kHolds && !r.advice.empty()) c["advice"] = r.advice;
+    c["uses"] = r.uses;
+    j["conditions"].push_back(c);
+  }
+  nlohmann::json constants = constants_to_json(v.report);
+  j["constants"] = std::move(constants["constants"]);
+  j["domain"] = std::move(constants["domain"]);
+  j["lint"] = nlohmann::json::array();
+  for (const auto& l : gains.lint)
+    j["lint"].push_back({{"file", l.file}, {"line", l.line}, {"message", l.message},
+                         {"severity", l.severity == LintFinding::Severity::kWarning ? "warning" : "note"}});
+  return j;
+}
+
+void ResultFile::write(const nlohmann::json& j, const std::filesystem::path& file) {
+  write_output_file(file, j.dump(2) + "\n", "JSON result");
+}
+
+nlohmann::json alpha_range_json(const AlphaRange& range) {
+  return {{"lower", interval_json(range.lower)},
+          {"upper", interval_json(range.upper)},
+          {"K_minus_k", interval_json(range.stiffness_room)},
+          {"c2_minus_4b", interval_json(range.discriminant)},
+          {"proven", range.exists ? nlohmann::json::array({range.lower.upper(), range.upper.lower()}) : nlohmann::json()}};
 }
 
 std::vector<std::string> certification_assumptions() {
@@ -115,32 +176,6 @@ std::vector<std::string> certification_assumptions() {
           "constants of K_s and B_s are those of their symmetric parts.",
           "The certificate holds on the declared domain only: every constant is a supremum or infimum over the declared "
           "domain D, and nothing is claimed for states outside it."};
-}
-
-Format format_of(const std::filesystem::path& file) {
-  const std::string ext = file.extension().string();
-  if (ext == ".md") return Format::kMarkdown;
-  if (ext == ".html" || ext == ".htm") return Format::kHtml;
-  if (ext == ".xml") return Format::kJunit;
-  throw InputError({file.string()}, "unknown report format '" + ext +
-                                        "': name the file .md (Markdown), .html (one self-contained page) or .xml (JUnit)");
-}
-
-void write_report(const std::filesystem::path& file, const Result& r, const std::vector<Figure>& figures) {
-  switch (format_of(file)) {
-    case Format::kJunit: write_text(file, junit_report(r)); return;
-    case Format::kHtml: write_text(file, html_report(report_document(r, figures))); return;
-    case Format::kMarkdown: {
-      const Document d = report_document(r, figures);
-      const std::string stem = file.stem().string();
-      write_text(file, markdown_report(d, stem));
-      int i = 0;
-      for (const auto& s : d.sections)
-        for (const auto& f : s.figures)
-          write_text(file.parent_path() / figure_file_name(stem, ++i), f.svg + "\n");
-      return;
-    }
-  }
 }
 
 }  // namespace fbv::report
