@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <utility>
 
@@ -9,9 +10,52 @@
 
 namespace fbv {
 
+namespace {
+
+// The constants the verdict hangs on and that more search may tighten: those an undecided,
+// deciding condition uses whose search ran out of budget (with k_x come the minima over its
+// ball, which are searched over the ball of the k_x they get).
+std::vector<std::string> constants_to_refine(const GainsVerdict& v) {
+  std::vector<std::string> out;
+  const auto add = [&out](const std::string& name) {
+    if (std::find(out.begin(), out.end(), name) == out.end()) out.push_back(name);
+  };
+  for (const auto& c : v.conditions)
+    if (c.decides && c.truth == Truth::kUndecided)
+      for (const auto& name : c.uses)
+        if (v.report.get(name).status != bnb::Status::kGapReached) add(name);
+  if (std::find(out.begin(), out.end(), "k_x") != out.end())
+    for (const char* ball : {"min_lambda_min_K_s", "min_lambda_min_B_s"}) add(ball);
+  return out;
+}
+
+}  // namespace
+
 GainsVerdict certify_gains(const RobotModel& robot, const Gains& gains, const ConstantsOptions& options,
-                           const std::vector<CertifiedConstant>& proven) {
-  return verdict_on_constants(compute_constants(robot, options, constants_the_conditions_use(), proven), gains);
+                           const std::vector<CertifiedConstant>& proven, double decide_within_seconds) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  const auto& names = constants_the_conditions_use();
+  GainsVerdict v = verdict_on_constants(compute_constants(robot, options, names, proven), gains);
+  ConstantsOptions round = options;
+  while (v.verdict == Verdict::kInconclusive && decide_within_seconds > 0) {
+    const std::vector<std::string> refine = constants_to_refine(v);
+    if (refine.empty()) break;
+    round.time_limit_seconds *= 2;
+    round.max_boxes *= 2;
+    // The round's cost: each constant runs to its time limit at most (box budgets alone: unknown
+    // in advance, so only the time spent so far counts).
+    const double spent = std::chrono::duration<double>(Clock::now() - start).count();
+    if (spent + round.time_limit_seconds * static_cast<double>(refine.size()) > decide_within_seconds) break;
+    std::vector<CertifiedConstant> kept;
+    for (const auto& c : v.report.constants)
+      if (std::find(refine.begin(), refine.end(), c.name) == refine.end()) kept.push_back(c);
+    std::vector<std::vector<std::string>> refinements = std::move(v.refinements);
+    refinements.push_back(refine);
+    v = verdict_on_constants(compute_constants(robot, round, names, kept), gains);
+    v.refinements = std::move(refinements);
+  }
+  return v;
 }
 
 GainsVerdict verdict_on_constants(ConstantsReport report, const Gains& gains) {

@@ -1,5 +1,6 @@
 // fbverify --certify GAINS (also `fbverify certify GAINS`): the verdict on a gains file.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <fstream>
 #include <optional>
@@ -27,10 +28,14 @@ struct CertifyArgs {
   bool max_payload = false, sweep_domain = false;
   double tolerance = 0;  // of the sweeps; 0: 1% of the range searched
   double sweep_max = 1;  // --sweep-domain searches s in (0, sweep_max]
+  double decide_within = 600;  // seconds in all that an inconclusive verdict may be refined for
 };
 
-void print_screen(Verdict verdict, double alpha, bool chosen, const std::vector<ConditionResult>& conditions,
-                  const Gains& gains, const RobotModel& robot) {
+void print_screen(const GainsVerdict& v, const Gains& gains, const RobotModel& robot, double time_limit) {
+  const Verdict verdict = v.verdict;
+  const double alpha = v.alpha;
+  const bool chosen = v.alpha_chosen;
+  const std::vector<ConditionResult>& conditions = v.conditions;
   const char* banner = verdict == Verdict::kCertified      ? "CERTIFIED: the PID gains satisfy conditions (45)-(50) on D"
                        : verdict == Verdict::kNotCertified ? "NOT CERTIFIED: a sufficient condition is violated for sure "
                                                              "(this does not prove instability)"
@@ -53,6 +58,9 @@ void print_screen(Verdict verdict, double alpha, bool chosen, const std::vector<
     std::cout << fmt::format("{}: {}:{}: {}\n", l.severity == LintFinding::Severity::kWarning ? "warning" : "note",
                              l.file, l.line, l.message);
   std::cout << "\nValues are the conservative sides of certified enclosures (margin > 0 proves the condition).\n";
+  double limit = time_limit;
+  for (const auto& names : v.refinements)
+    std::cout << fmt::format("Refined: {} searched again for {:g} s each.\n", fmt::join(names, ", "), limit *= 2);
 }
 
 // The output files' formats and folders are checked before the search, not after it.
@@ -104,9 +112,12 @@ int certify(const CertifyArgs& a) {
       throw InputError({a.constants}, "--constants reuses the constants of one model; a sweep certifies a different one at each step");
     return sweep(robot, gains, a);
   }
-  const GainsVerdict o = certify_gains(robot, gains, options_of(a), reused_constants(a.constants, robot));
-  const nlohmann::json j =
-      report::ResultFile::to_json(o, gains, robot, {a.search.gap, a.search.time_limit, a.search.max_boxes});
+  // A box budget alone (--time-limit 0) gives the same verdict on every machine: not refined.
+  // Replayed constants are what the certificate proved: taken as they are, never refined.
+  const double decide_within = a.constants.empty() && a.search.time_limit > 0 ? a.decide_within : 0.0;
+  const GainsVerdict o = certify_gains(robot, gains, options_of(a), reused_constants(a.constants, robot), decide_within);
+  const nlohmann::json j = report::ResultFile::to_json(
+      o, gains, robot, {a.search.gap, a.search.time_limit, a.search.max_boxes, decide_within});
   if (!a.json_out.empty()) report::ResultFile::write(j, a.json_out);
   for (const auto& file : {a.report, a.junit})
     if (!file.empty()) report::write_report(file, report::ResultFile::from_json(j, "the result"));
@@ -116,7 +127,7 @@ int certify(const CertifyArgs& a) {
   if (a.json)
     std::cout << j.dump(2) << "\n";
   else
-    print_screen(o.verdict, o.alpha, o.alpha_chosen, o.conditions, gains, robot);
+    print_screen(o, gains, robot, a.search.time_limit);
   switch (o.verdict) {
     case Verdict::kCertified: return exit_code::kSuccess;
     case Verdict::kNotCertified: return exit_code::kNotCertified;
@@ -143,6 +154,10 @@ void add_certify_options(CLI::App* cmd) {
   cmd->add_flag("--sweep-domain", g_args.sweep_domain, "largest scale of the passive box that certifies (bisection)");
   cmd->add_option("--tolerance", g_args.tolerance, "bisection tolerance of the sweeps (default: 1% of the range)")
       ->check(positive_number("the bisection tolerance, in the swept quantity's unit"));
+  cmd->add_option("--decide-within", g_args.decide_within,
+                  "an inconclusive verdict of a time-limited search is refined (the constants it hangs on searched "
+                  "again, twice as long each round) for up to this many seconds in all (default 600; 0: never)")
+      ->check(non_negative_number("seconds"));
   cmd->add_option("--sweep-max", g_args.sweep_max, "--sweep-domain searches s in (0, this] (default 1)")
       ->check(positive_number("the largest scale of the passive box"));
 }

@@ -127,7 +127,9 @@ nlohmann::json ResultFile::to_json(const GainsVerdict& v, const Gains& gains, co
   j["inputs"]["sha256"][gains.file.string()] = sha256_of_file(gains.file);
   j["search"] = {{"relative_gap", search.relative_gap},
                  {"time_limit_seconds", search.time_limit_seconds},
-                 {"max_boxes", search.max_boxes}};
+                 {"max_boxes", search.max_boxes},
+                 {"decide_within_seconds", search.decide_within_seconds},
+                 {"refinements", v.refinements}};
   j["assumptions"] = certification_assumptions();
   j["alpha"] = v.alpha;
   j["alpha_chosen_by_fbverify"] = v.alpha_chosen;

@@ -1,12 +1,17 @@
 // The sweeps' bisection: the value it returns certifies, the value a tolerance above does not,
 // and the answer is within the tolerance of the threshold (property over random thresholds).
+// The refinement of an inconclusive verdict: on box budgets (deterministic), the planar model's
+// tuned gains, inconclusive on a tiny budget, are certified by refining only the constants the
+// undecided conditions use; the others keep their first enclosures.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "fbv/certify/sweep.hpp"
+#include "model/test_models.hpp"
 
-namespace fbv {
+namespace fbv::test {
 namespace {
 
 TEST(LargestCertified, BracketsAMonotoneThreshold) {
@@ -48,5 +53,39 @@ TEST(LargestCertified, InconclusiveCountsAsFailure) {
   EXPECT_GE(r.first_failing, 0.4);
 }
 
+TEST(CertifyGains, RefinesOnlyWhatAnInconclusiveVerdictHangsOn) {
+  const RobotModel robot = load_robot_model(shipped_model("planar/model-pitch-1.4.yaml"));
+  const Gains gains = load_gains(shipped_model("planar/gains-paper-tuned.yaml"), robot);
+  const ConstantsOptions tiny{.time_limit_seconds = 0, .max_boxes = 40};
+  const GainsVerdict first = certify_gains(robot, gains, tiny);
+  ASSERT_EQ(first.verdict, Verdict::kInconclusive) << "the budget is no longer too small to decide";
+  EXPECT_TRUE(first.refinements.empty());
+
+  const GainsVerdict refined = certify_gains(robot, gains, tiny, {}, 600);
+  EXPECT_EQ(refined.verdict, Verdict::kCertified);
+  ASSERT_FALSE(refined.refinements.empty());
+  std::vector<std::string> ever_refined;
+  for (const auto& round : refined.refinements)
+    for (const auto& name : round) {
+      const auto& used = constants_the_conditions_use();
+      EXPECT_NE(std::find(used.begin(), used.end(), name), used.end()) << name;
+      ever_refined.push_back(name);
+    }
+  // The first round refines what the first verdict's undecided conditions use and nothing else.
+  for (const auto& name : refined.refinements.front()) {
+    bool used_by_an_undecided_one = false;
+    for (const auto& c : first.conditions)
+      if (c.decides && c.truth == Truth::kUndecided)
+        used_by_an_undecided_one = used_by_an_undecided_one || std::count(c.uses.begin(), c.uses.end(), name) > 0 ||
+                                   name.starts_with("min_lambda_min_");  // searched over k_x's ball
+    EXPECT_TRUE(used_by_an_undecided_one) << name;
+  }
+  for (const auto& c : first.report.constants)
+    if (std::find(ever_refined.begin(), ever_refined.end(), c.name) == ever_refined.end()) {
+      EXPECT_EQ(refined.report.get(c.name).lower, c.lower) << c.name;
+      EXPECT_EQ(refined.report.get(c.name).upper, c.upper) << c.name;
+    }
+}
+
 }  // namespace
-}  // namespace fbv
+}  // namespace fbv::test

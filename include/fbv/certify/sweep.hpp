@@ -23,10 +23,17 @@ struct GainsVerdict {
   std::vector<ConditionResult> conditions;
   Verdict verdict = Verdict::kInconclusive;
   AlphaRange alpha_range;  // (50) for the certified constants
+  // The rounds certify_gains refined an inconclusive verdict in, and each round's constants.
+  std::vector<std::vector<std::string>> refinements;
 };
 // `proven`: constants already proven for this robot, taken instead of searched (compute_constants).
+// `decide_within_seconds` > 0 refines an inconclusive verdict: while a deciding condition is
+// undecided and a constant it uses ran out of budget, those constants are searched again with
+// twice the time limit and box budget (the others kept), until the verdict is decided, nothing is
+// left to refine, or the next round could end after `decide_within_seconds` of wall time in all.
+// Only more search: each round's verdict is as rigorous as the first.
 GainsVerdict certify_gains(const RobotModel& robot, const Gains& gains, const ConstantsOptions& options,
-                           const std::vector<CertifiedConstant>& proven = {});
+                           const std::vector<CertifiedConstant>& proven = {}, double decide_within_seconds = 0);
 // The verdict on gains from constants already certified for the same model (tune --cert).
 GainsVerdict verdict_on_constants(ConstantsReport report, const Gains& gains);
 

@@ -64,6 +64,7 @@ struct Result {
 struct ResultSearch {
   double relative_gap = 0, time_limit_seconds = 0;
   std::size_t max_boxes = 0;
+  double decide_within_seconds = 0;
 };
 
 class ResultFile {
