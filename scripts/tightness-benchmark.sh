@@ -96,32 +96,44 @@ case_row() {
 # that (46) needs: (46) holds once k_g's proven bound is below its bound now plus (46)'s margin
 # at the conservative sides (value lower end - threshold upper end).
 headline=models/rover/gains-paper.yaml
-headline_cells=""
-i=0
-for b in "${builds[@]}"; do
-  start=$(date +%s.%N)
-  code=0
-  "$b/fbverify" --certify "$headline" --json --quiet >"$tmp/headline$i.json" 2>"$tmp/stderr" || code=$?
-  if [ "$code" -gt 2 ]; then  # 0, 1, 2 are verdicts
-    cat "$tmp/stderr" >&2
-    echo "tightness-benchmark.sh: $b/fbverify --certify $headline failed" >&2
-    exit 1
-  fi
-  seconds=$(awk -v s="$start" -v e="$(date +%s.%N)" 'BEGIN { printf "%.0f", e - s }')
-  IFS=$'\t' read -r verdict undecided margin46 kg kg_needed < <(jq -r '(.conditions[] | select(.id == "46")) as $c
-    | .constants.k_g as $k | def r4: . * 10000 | round / 10000;
-    [.verdict, ([.conditions[] | select(.decides and .truth == "undecided") | "(" + .id + ")"] | join(", ") | if . == "" then "none" else . end),
-     "[\($c.margin[0] | r4), \($c.margin[1] | r4)]", "[\($k.lower | r4), \($k.upper | r4)] (\($k.upper / $k.lower | r4)×)",
-     "\(($k.upper + $c.margin[0]) | r4) (\(($k.upper + $c.margin[0]) / $k.lower | r4)× attained)"] | @tsv' "$tmp/headline$i.json")
-  if [ "$i" = 0 ]; then
-    headline_verdict=$(awk -v v="$verdict" -v s="$seconds" 'BEGIN { print (v != "inconclusive" && s <= 600) ? "met" : "not met" }')
-    headline_cells="$verdict | $seconds s | $undecided | $margin46 | $kg | $kg_needed | **$headline_verdict**"
-    tally headline "$headline_verdict"
-  else
-    headline_cells="$headline_cells | $verdict, $seconds s, k_g $kg"
-  fi
-  i=$((i + 1))
-done
+headline_rows=()
+# headline_row OPTIONS...: one row of the headline table, `--certify` with OPTIONS on every build;
+# only the default options' row counts for the target.
+headline_row() {
+  local cells="" i=0 code seconds start verdict undecided margin46 kg kg_needed met
+  for b in "${builds[@]}"; do
+    start=$(date +%s.%N)
+    code=0
+    "$b/fbverify" --certify "$headline" "$@" --json --quiet >"$tmp/headline$i.json" 2>"$tmp/stderr" || code=$?
+    if [ "$code" -gt 2 ]; then  # 0, 1, 2 are verdicts
+      cat "$tmp/stderr" >&2
+      echo "tightness-benchmark.sh: $b/fbverify --certify $headline $* failed" >&2
+      exit 1
+    fi
+    seconds=$(awk -v s="$start" -v e="$(date +%s.%N)" 'BEGIN { printf "%.0f", e - s }')
+    IFS=$'\t' read -r verdict undecided margin46 kg kg_needed < <(jq -r '(.conditions[] | select(.id == "46")) as $c
+      | .constants.k_g as $k | def r4: . * 10000 | round / 10000;
+      [.verdict, ([.conditions[] | select(.decides and .truth == "undecided") | "(" + .id + ")"] | join(", ") | if . == "" then "none" else . end),
+       "[\($c.margin[0] | r4), \($c.margin[1] | r4)]", "[\($k.lower | r4), \($k.upper | r4)] (\($k.upper / $k.lower | r4)×)",
+       "\(($k.upper + $c.margin[0]) | r4) (\(($k.upper + $c.margin[0]) / $k.lower | r4)× attained)"] | @tsv' "$tmp/headline$i.json")
+    if [ "$i" = 0 ]; then
+      met=$(awk -v v="$verdict" -v s="$seconds" 'BEGIN { print (v != "inconclusive" && s <= 600) ? "met" : "not met" }')
+      if [ "$#" = 0 ]; then
+        tally headline "$met"
+        met="**$met**"
+      else
+        met="($met: not the target's options)"
+      fi
+      cells="${*:-default} | $verdict | $seconds s | $undecided | $margin46 | $kg | $kg_needed | $met"
+    else
+      cells="$cells | $verdict, $seconds s, k_g $kg"
+    fi
+    i=$((i + 1))
+  done
+  headline_rows+=("| $cells |")
+}
+headline_row
+headline_row --time-limit 120
 
 rover=models/rover/model.yaml
 case_row rover "$rover" k_g 1e-3 60 1.01 "≤ 1.01×"
@@ -241,14 +253,17 @@ that relative gap ("-": not within the limit), "met?" is read off the final encl
 **Met:** $(join "${met_list[@]:-none}").
 **Not met:** $(join "${missed_list[@]:-none}").
 
-## The paper's headline case, \`fbverify --certify $headline\` (default options)
+## The paper's headline case, \`fbverify --certify $headline\`
 
-Target: a decided verdict (certified or not certified) in ≤ 10 min. "(46) needs k_g ≤" is the
-proven bound of k_g at which (46), with the other enclosures as they are, would hold.
+Target: a decided verdict (certified or not certified) in ≤ 10 min with the default options.
+"(46) needs k_g ≤" is the proven bound of k_g at which (46), with the other enclosures as they
+are, would hold. The second row gives each constant 120 s instead of the default 30 s.
 
-| verdict | wall time | undecided | (46) margin | k_g | (46) needs k_g ≤ | met? |$headline_head
-|---|---:|---|---|---|---|---|$headline_sep
-| $headline_cells |
+| options | verdict | wall time | undecided | (46) margin | k_g | (46) needs k_g ≤ | met? |$headline_head
+|---|---|---:|---|---|---|---|---|$headline_sep
+EOF
+  printf '%s\n' "${headline_rows[@]}"
+  cat <<EOF
 
 ## Rover, \`$rover\` (±0.5 rad passive domain)
 
