@@ -147,9 +147,10 @@ the target; heights are left out, as in the paper's figure).
   fixed horizon favours a fast, overshooting response over a slow, monotone one, which is why
   it does not separate the two cases here the way it does in the paper.
 - No torque limits, joint limits, contacts or sensor noise are modelled: the theorem has none.
-- The rover's gains (eq. 62) are the paper's; fbverify does not certify them on the full ±0.5 rad
-  passive domain (see the comments in models/rover/gains-certified.yaml). The simulation shows
-  how they behave, not that they are proven stable.
+- The rover's gains (eq. 62) are the paper's. fbverify certifies them on the full ±0.5 rad
+  passive domain (`fbverify --certify models/rover/gains-paper.yaml`, about 4 minutes: README.md);
+  the simulation shows how they behave on the model the certificate is about, which is not the
+  real rover.
 
 Regenerate with `scripts/simulation-docs.sh` (DURATION=DURATION_S; here CHECK_STEP=CHECK_STEP_VALUE).
 
