@@ -249,8 +249,9 @@ int from_region_command(const SimulateArgs& a) {
       std::cout << fmt::format("{:<13} {:>7} {:>9} {:>15} {:>20.3g} {:>19.3g} {:>12.3g} {:>16.3g}\n", to_string(s.slice),
                                s.samples, s.converged, s.counterexamples, s.max_relative_increase, s.max_step_increase,
                                s.max_final_fraction, s.max_final_position_error);
-    std::cout << "\nworst case (largest V(t > 0) relative to V(0)):\n"
-              << trajectory_line(robot, c.worst, c.trajectories[c.worst]) << "\n";
+    if (!c.trajectories.empty())
+      std::cout << "\nworst case (largest V(t > 0) relative to V(0)):\n"
+                << trajectory_line(robot, c.worst, c.trajectories[c.worst]) << "\n";
     if (c.counterexamples.empty())
       std::cout << "no counterexample\n";
     else {

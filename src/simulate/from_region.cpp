@@ -118,7 +118,7 @@ nlohmann::json from_region_json(const RobotModel& robot, const std::string& gain
                            {"max_step_increase", s.max_step_increase}, {"max_final_V_fraction", s.max_final_fraction},
                            {"max_final_position_error", s.max_final_position_error},
                            {"max_final_velocity", s.max_final_velocity}});
-  j["worst"] = trajectory_json(robot, c.worst, c.trajectories[c.worst]);
+  if (!c.trajectories.empty()) j["worst"] = trajectory_json(robot, c.worst, c.trajectories[c.worst]);
   j["counterexamples"] = nlohmann::json::array();
   for (std::size_t k : c.counterexamples) j["counterexamples"].push_back(trajectory_json(robot, k, c.trajectories[k]));
   return j;

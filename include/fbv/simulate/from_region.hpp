@@ -36,7 +36,7 @@ struct FromRegionCheck {
   Eigen::VectorXd target, base_equilibrium;  // x_a,d and x_p* of the sampled states
   std::vector<RegionTrajectory> trajectories;  // in sample order
   std::array<SliceSummary, 2> slices;         // active-rest, passive-rest
-  std::size_t worst = 0;                      // the trajectory whose V(t > 0) came closest to V(0)
+  std::size_t worst = 0;  // the trajectory whose V(t > 0) came closest to V(0), if there is one
   std::vector<std::size_t> counterexamples;   // indices into trajectories
 };
 
