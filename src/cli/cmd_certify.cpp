@@ -32,21 +32,17 @@ struct CertifyArgs {
 };
 
 void print_screen(const GainsVerdict& v, const Gains& gains, const RobotModel& robot, double time_limit) {
-  const Verdict verdict = v.verdict;
-  const double alpha = v.alpha;
-  const bool chosen = v.alpha_chosen;
-  const std::vector<ConditionResult>& conditions = v.conditions;
-  const char* banner = verdict == Verdict::kCertified      ? "CERTIFIED: the PID gains satisfy conditions (45)-(50) on D"
-                       : verdict == Verdict::kNotCertified ? "NOT CERTIFIED: a sufficient condition is violated for sure "
+  const char* banner = v.verdict == Verdict::kCertified      ? "CERTIFIED: the PID gains satisfy conditions (45)-(50) on D"
+                       : v.verdict == Verdict::kNotCertified ? "NOT CERTIFIED: a sufficient condition is violated for sure "
                                                              "(this does not prove instability)"
                                                            : "INCONCLUSIVE: some condition is undecided with these bounds";
   std::cout << banner << "\n";
   std::cout << fmt::format("model {} ({} passive, {} active), gains {} ({}), alpha = {:.6g}{}\n\n", robot.name,
-                           robot.n_passive, robot.n_active, gains.file.string(), gains.format, alpha,
-                           chosen ? " (chosen by fbverify: the gains file gives none)" : "");
+                           robot.n_passive, robot.n_active, gains.file.string(), gains.format, v.alpha,
+                           v.alpha_chosen ? " (chosen by fbverify: the gains file gives none)" : "");
   std::cout << fmt::format("{:<11} {:<10} {:>14} {:>14} {:>14}  {}\n", "condition", "verdict", "value", "threshold",
                            "margin", "");
-  for (const auto& r : conditions) {
+  for (const auto& r : v.conditions) {
     const bool low_side = r.truth != Truth::kViolated;
     std::cout << fmt::format("({:<9} {:<10} {:>14.6g} {:>14.6g} {:>14.6g}  {}\n", std::string(to_string(r.id)) + ")",
                              r.decides ? to_string(r.truth) : "(info)", low_side ? r.value.lower() : r.value.upper(),

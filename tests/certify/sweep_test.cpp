@@ -72,12 +72,13 @@ TEST(CertifyGains, RefinesOnlyWhatAnInconclusiveVerdictHangsOn) {
       ever_refined.push_back(name);
     }
   // The first round refines what the first verdict's undecided conditions use and nothing else.
-  for (const auto& name : refined.refinements.front()) {
-    bool used_by_an_undecided_one = false;
+  const auto& round = refined.refinements.front();
+  const bool refines_k_x = std::count(round.begin(), round.end(), "k_x") > 0;
+  for (const auto& name : round) {
+    bool used_by_an_undecided_one = refines_k_x && name.starts_with("min_lambda_min_");  // over k_x's ball
     for (const auto& c : first.conditions)
       if (c.decides && c.truth == Truth::kUndecided)
-        used_by_an_undecided_one = used_by_an_undecided_one || std::count(c.uses.begin(), c.uses.end(), name) > 0 ||
-                                   name.starts_with("min_lambda_min_");  // searched over k_x's ball
+        used_by_an_undecided_one = used_by_an_undecided_one || std::count(c.uses.begin(), c.uses.end(), name) > 0;
     EXPECT_TRUE(used_by_an_undecided_one) << name;
   }
   for (const auto& c : first.report.constants)
