@@ -93,6 +93,10 @@ const Loaded& rover() {
   static const Loaded m = load("rover", "rover/model.yaml");
   return m;
 }
+const Loaded& jaco_on_rover() {
+  static const Loaded m = load("jaco-on-rover", "jaco-on-rover/model.yaml");
+  return m;
+}
 const Loaded& rover_small() {
   static const Loaded m = load("rover-small-passive", "rover/model-small-passive.yaml");
   return m;
@@ -1036,6 +1040,10 @@ TEST_P(ConstantsSoundness, InclusionFunctionsOnSmallBoxes) {
   }
   check_equilibrium_enclosures(m, 300, 94);
 }
+
+// Nine coordinates (the 6-joint Jaco on the rover): where narrowing the passive ranges by the
+// affine form matters, every box around an equilibrium keeps it.
+TEST(ConstantsSoundnessJaco, EquilibriumEnclosures) { check_equilibrium_enclosures(jaco_on_rover(), 300, 95); }
 
 #ifdef FBV_BINARY
 std::string run(const std::string& command, int* status) {
