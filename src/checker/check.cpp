@@ -27,10 +27,18 @@ namespace fs = std::filesystem;
 // Under --exact the inclusion functions see MPFI's enclosures, a few ulps tighter than the fast
 // core's, and the steps that are not inclusion-isotone (midpoint preconditioning, approximate
 // eigenvectors) can carry that into the last digits of a bound, to either side. A recomputed
-// number that differs from the claimed one by at most this relative amount confirms the claim;
-// the conditions are derived from the recomputed numbers in any case. The fast replay must
-// reproduce the search bit for bit.
+// number that differs from the claimed one by at most kExactRelativeSlack confirms the claim;
+// so does one that is tighter, on the side the claim bounds (a proven upper bound lower, a proven
+// lower bound higher), by at most kExactTighterSlack: MPFI's narrower ranges pass through
+// cancellations (skew parts near 1e-4 of entries near 40) and eigenvalue bounds, which leave
+// them measured at up to 6e-10 (a leaf of the 6-joint Jaco's k_g), always tighter. A looser
+// claim than that is refused as not what the proof proves. The conditions are derived from the
+// recomputed numbers in any case. The fast replay must reproduce the search bit for bit.
 constexpr double kExactRelativeSlack = 1e-12;
+constexpr double kExactTighterSlack = 1e-6;
+
+// The side to which a recomputed number may move and still confirm the claimed one.
+enum class Confirming { kLower, kHigher };
 
 // The minima over ||x_p|| <= k_x: replayed over the ball of the re-derived k_x.
 bool over_the_k_x_ball(const std::string& name) { return name == "min_lambda_min_K_s" || name == "min_lambda_min_B_s"; }
@@ -52,14 +60,19 @@ class Replay {
   }
   void note(const std::string& line) { r_.not_checked.push_back(line); }
 
-  // Bit for bit in the fast replay; within kExactRelativeSlack under --exact.
-  bool agrees(double recomputed, double claimed) const {
+  // Bit for bit in the fast replay; under --exact within kExactRelativeSlack, or within
+  // kExactTighterSlack on the `confirming` side.
+  bool agrees(double recomputed, double claimed, Confirming confirming) const {
     if (recomputed == claimed) return true;
     if (!exact_ || !std::isfinite(recomputed) || !std::isfinite(claimed)) return false;
-    return std::fabs(recomputed - claimed) <= kExactRelativeSlack * std::fmax(std::fabs(recomputed), std::fabs(claimed));
+    const double scale = std::fmax(std::fabs(recomputed), std::fabs(claimed));
+    const bool tighter = confirming == Confirming::kLower ? recomputed < claimed : recomputed > claimed;
+    return std::fabs(recomputed - claimed) <= (tighter ? kExactTighterSlack : kExactRelativeSlack) * scale;
   }
+  // An enclosure confirms a claimed one it lies inside.
   bool agrees(const Interval& recomputed, const Interval& claimed) const {
-    return agrees(recomputed.lower(), claimed.lower()) && agrees(recomputed.upper(), claimed.upper());
+    return agrees(recomputed.lower(), claimed.lower(), Confirming::kHigher) &&
+           agrees(recomputed.upper(), claimed.upper(), Confirming::kLower);
   }
 
   // Every file the certificate hashes is a regular file with that digest; the model and the
@@ -136,7 +149,8 @@ class Replay {
       return std::nullopt;
     }
     std::size_t differing = 0;
-    for (std::size_t i = 0; i < leaves.size(); ++i) differing += !agrees(leaves[i], e.cover.leaf_bound[i]);
+    const Confirming proven_side = supremum ? Confirming::kLower : Confirming::kHigher;
+    for (std::size_t i = 0; i < leaves.size(); ++i) differing += !agrees(leaves[i], e.cover.leaf_bound[i], proven_side);
     require(differing == 0, fmt::format("{}: {} of the {} recorded leaf bounds differ from the re-evaluated ones", name, differing,
                                         leaves.size()));
     const Interval proven = to_constant(p, extreme);
@@ -154,7 +168,7 @@ class Replay {
     if (!require(c.lower <= c.upper, fmt::format("{}: the witness's value {} lies beyond the proven bound {}", name,
                                                  supremum ? c.lower : c.upper, supremum ? c.upper : c.lower)))
       return std::nullopt;
-    const bool agree = agrees(c.lower, e.lower) && agrees(c.upper, e.upper);
+    const bool agree = agrees(c.lower, e.lower, Confirming::kHigher) && agrees(c.upper, e.upper, Confirming::kLower);
     c.valid = name != "k_x" || !equilibria_may_reach_passive_boundary(robot, e.cover);
     const bool ball = over_the_k_x_ball(name);
     std::string line = fmt::format("{}: {} over its {} coordinates{}; {} leaves partition the domain; re-derived [{:.{}g}, {:.{}g}]{}",
@@ -163,7 +177,7 @@ class Replay {
                                    c.lower, agree ? 10 : 17, c.upper, agree ? 10 : 17,
                                    c.valid ? "" : ", NOT proven (equilibria may reach the passive boundary)");
     if (!agree) line += fmt::format(", the certificate claims [{:.17g}, {:.17g}]", e.lower, e.upper);
-    else if (c.lower != e.lower || c.upper != e.upper) line += " (within 1e-12 of the claim; the conditions use the re-derived one)";
+    else if (c.lower != e.lower || c.upper != e.upper) line += " (confirms the claim within --exact's slack; the conditions use the re-derived one)";
     if (c.valid != e.valid) line += std::string(", which the certificate's `valid: ") + (e.valid ? "true" : "false") + "` contradicts";
     expect(agree && c.valid == e.valid && differing == 0, line);
     return c;

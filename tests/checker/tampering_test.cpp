@@ -303,6 +303,31 @@ TEST_P(Tampering, BallOfTheMinimaIsTheLargerKx) {
   EXPECT_TRUE(over_proven) << "the minima were not replayed over ||x_p|| <= the re-derived k_x " << fmt_radius(proven);
 }
 
+// Under --exact a re-derived bound a little tighter than the claimed one (MPFI's narrower ranges
+// through cancellations) confirms it; a looser one only within 1e-12; the fast replay neither.
+TEST_P(Tampering, ExactReplayAcceptsSlightlyTighterReDerivationsOnly) {
+  const auto scaled = [](double f) {
+    Json c = honest(Honest::kNotCertified);
+    Json& k = constant(c, "lambda_max_H");
+    for (auto& b : k["cover"]["leaf_bounds"]) b = hex(from_hex(b) * f);
+    k["enclosure"][1] = hex(from_hex(k["enclosure"][1]) * f);
+    return c;
+  };
+  const Outcome looser_claim = check(Honest::kNotCertified, scaled(1 + 1e-9));
+  if (!GetParam()) {
+    expect_rejected(looser_claim, "recorded leaf bounds differ");
+  } else {
+    ASSERT_FALSE(looser_claim.malformed) << looser_claim.message;
+    for (const auto& f : looser_claim.report.failed) ADD_FAILURE() << f;
+    bool confirmed = false;
+    for (const auto& p : looser_claim.report.passed)
+      confirmed = confirmed || (p.rfind("lambda_max_H", 0) == 0 && p.find("confirms the claim") != std::string::npos);
+    EXPECT_TRUE(confirmed) << "the replay did not say that the re-derived lambda_max_H confirms the claim";
+  }
+  expect_rejected(check(Honest::kNotCertified, scaled(1 - 1e-9)), "recorded leaf bounds differ");
+  expect_rejected(check(Honest::kNotCertified, scaled(1 + 1e-5)), "recorded leaf bounds differ");
+}
+
 // Not a certificate: exit 3 with the file and the field.
 TEST_P(Tampering, MalformedCertificatesAreInputErrorsNamingTheField) {
   const Json base = honest(Honest::kCertified);
