@@ -39,12 +39,12 @@ FIGURES=docs/figures/tune-rover tuned models/rover/model-small-passive.yaml 0.5 
 FIGURES=docs/figures/tune-planar tuned models/planar/model-pitch-1.4.yaml 0.8 45 5000 models/planar/gains-paper-tuned.yaml \
   "# The certified gains nearest to the paper's Table I on model-pitch-1.4.yaml: the same alpha (0.8)" \
   "# and K_I (45 I); K_P and K_D 10% above the proven bounds of (46), (47). Made by"
-tuned models/jaco-on-rover/model-3-joints.yaml 0.705 42.3 2000 models/jaco-on-rover/gains-tuned-3-joints.yaml \
+tuned models/jaco-on-rover/model-3-joints.yaml 0.705 42.5 2000 models/jaco-on-rover/gains-tuned-3-joints.yaml \
   "# Gains for the Jaco 2 on the rover with joints 1-3 active (model-3-joints.yaml): alpha 0.705 and" \
-  "# K_I 42.3 I are what tune chooses there at this budget; K_P and K_D 10% above (46), (47). Made by"
-tuned models/jaco-on-rover/model.yaml 0.608 43.5 30000 models/jaco-on-rover/gains-tuned.yaml \
-  "# Gains for the Jaco 2 on the rover with joints 1-6 active (model.yaml): alpha 0.608 and K_I" \
-  "# 43.5 I are what tune chooses there at this budget; K_P and K_D 10% above (46), (47). Made by"
+  "# K_I 42.5 I are what tune chooses there at this budget; K_P and K_D 10% above (46), (47). Made by"
+tuned models/jaco-on-rover/model.yaml 0.581 42.4 30000 models/jaco-on-rover/gains-tuned.yaml \
+  "# Gains for the Jaco 2 on the rover with joints 1-6 active (model.yaml): alpha 0.581 and K_I" \
+  "# 42.4 I are what tune chooses there at this budget; K_P and K_D 10% above (46), (47). Made by"
 
 certify models/rover/gains-certified.yaml 2000 proofs/rover-gains-certified.cert.json
 certify models/rover/gains-paper-tuned.yaml 2000 proofs/rover-gains-paper-tuned.cert.json

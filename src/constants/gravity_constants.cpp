@@ -39,7 +39,7 @@ std::unique_ptr<bnb::Objective> gravity_jacobian_norm(const RobotModel& robot) {
     else
       return gravity_jacobian(robot.rigid, x);
   };
-  return std::make_unique<MatrixEigenObjective<decltype(jacobian), true>>(std::move(jacobian), robot.nq(),
+  return std::make_unique<MatrixEigenObjective<decltype(jacobian), MatrixForms::kAffine>>(std::move(jacobian), robot.nq(),
                                                                           EigenQuantity::kSpectralNorm);
 }
 

@@ -17,7 +17,7 @@ ConstantProblem detail::mass_matrix_problem(const RobotModel& robot, const std::
     else
       return mass_matrix_of<S>(robot.rigid, x);
   };
-  using Objective = MatrixEigenObjective<decltype(h), true>;
+  using Objective = MatrixEigenObjective<decltype(h), MatrixForms::kCentredAndAffine>;
   // lambda_min(H) is flat (planar arm: 0.01542 to 0.01581 over the whole domain), so its lower
   // bound needs a fine cover of all of it: the second-order form's error (about 0.5 r^3 against
   // 0.2-0.7 r^2 first-order, boxes of half-width r) pays for its 4x dearer boxes on the planar

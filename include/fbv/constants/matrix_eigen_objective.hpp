@@ -1,13 +1,14 @@
 // Branch-and-bound objectives over the extreme eigenvalues of a symmetric-matrix function M(x)
 // (H, the symmetric parts of K_s and B_s, dg/dx). On each box, M is enclosed by the natural
 // extension intersected with the centred form M(c) + sum_k dM/dx_k(box) (x_k - c_k) (one dual
-// pass gives both), and the eigenvalue bounds of symmetric_eigen_bounds.hpp are applied. With
-// kAffineForm, the bounds of M's affine form over the box (fbv/core/affine.hpp) are intersected
-// with them on every box: a fixed rule, so the same inputs and budget give the same cover.
+// pass gives both), and the eigenvalue bounds of symmetric_eigen_bounds.hpp are applied. The
+// objective's MatrixForms, fixed per objective (the same inputs and budget give the same cover),
+// say which enclosures of M every box uses: that centred form, M's affine form over the box
+// (fbv/core/affine.hpp), or both intersected.
 //
 // `F` is a generic callable: template <class S> MatrixX<S> operator()(const VectorX<S>& x), used
-// with S = double (estimates), Interval (the centre), Dual<Interval> (box and derivatives) and,
-// with kAffineForm, Affine. The matrix is symmetrised ((M + M^T) / 2) before its eigenvalues
+// with S = double (estimates), Interval (the centre and the natural extension), Dual<Interval>
+// (box and derivatives) and, with an affine form, Affine. The matrix is symmetrised ((M + M^T) / 2) before its eigenvalues
 // are bounded.
 #pragma once
 
@@ -40,7 +41,13 @@ enum class EigenQuantity {
 // it is discarded; points that violate it are no witnesses.
 using BoxConstraint = std::function<bool(const bnb::Box&)>;  // true: certainly infeasible
 
-template <class F, bool kAffineForm = false>
+// kCentredAndAffine pays where the centred form's interval slopes, congruenced into the centre's
+// eigenbasis, see cancellations that the affine form's error term smears over every direction
+// (the flat lambda_min of H). kAffine drops the dual pass and the centred form's eigenvalue
+// bounds: about 1.7x the boxes per second where they add little (docs/method.md).
+enum class MatrixForms { kCentred, kCentredAndAffine, kAffine };
+
+template <class F, MatrixForms kForms = MatrixForms::kCentred>
 class MatrixEigenObjective : public bnb::Objective {
  public:
   // taylor_order 2 adds the second-order Taylor form (one nested dual pass over the box and a
@@ -66,6 +73,7 @@ class MatrixEigenObjective : public bnb::Objective {
       e.infeasible = true;
       return e;
     }
+    if constexpr (kForms == MatrixForms::kAffine) return evaluate_affine(box);
     using D = Dual<Interval, Eigen::Dynamic>;
     const auto c = bnb::midpoint(box);
     MatrixX<D> md;
@@ -104,16 +112,12 @@ class MatrixEigenObjective : public bnb::Objective {
     }
     EigenvalueBounds b = symmetric_eigenvalue_bounds(cm, 30);
     if (taylor2) tighten_by_vertices(*taylor2, b);
-    if constexpr (kAffineForm) tighten_by_affine_form(box, cm.natural, b);
+    if constexpr (kForms == MatrixForms::kCentredAndAffine) tighten_by_affine_form(box, cm.natural, b);
     e.value = value_of(b);
     // The smear rule's gradient (any choice of side is sound): the bounded eigenvalue's
     // sensitivity when the eigen-bounds computed one, else the largest entry of dM/dx_k.
     for (int k = 0; k < n_; ++k) {
-      double s = sensitivity[k];
-      if (!b.min_sensitivity.empty())
-        s = quantity_ == EigenQuantity::kSmallest  ? b.min_sensitivity[k]
-            : quantity_ == EigenQuantity::kLargest ? b.max_sensitivity[k]
-                                                   : std::fmax(b.min_sensitivity[k], b.max_sensitivity[k]);
+      const double s = b.min_sensitivity.empty() ? sensitivity[k] : sensitivity_of(b, k);
       e.gradient.push_back(Interval(-s, s));
     }
     return e;
@@ -151,6 +155,32 @@ class MatrixEigenObjective : public bnb::Objective {
     return Interval::entire();
   }
 
+  // The affine form alone, intersected with the natural extension (one interval pass). Its
+  // symbol e_k is x_k's offset over the box's radius r_k, so the bounded eigenvalue's
+  // sensitivity to e_k over r_k is the smear rule's gradient in x_k.
+  bnb::Evaluation evaluate_affine(const bnb::Box& box) const {
+    VectorX<Interval> x(n_);
+    for (int k = 0; k < n_; ++k) x[k] = box[k];
+    const EigenvalueBounds b = affine_bounds(box, symmetric_part(f_(x)));
+    bnb::Evaluation e;
+    e.value = value_of(b);
+    for (int k = 0; k < n_; ++k) {
+      const double r = box[k].radius();
+      const double s = r > 0 ? sensitivity_of(b, k) / r : 0.0;
+      e.gradient.push_back(Interval(-s, s));
+    }
+    return e;
+  }
+
+  double sensitivity_of(const EigenvalueBounds& b, int k) const {
+    switch (quantity_) {
+      case EigenQuantity::kSmallest: return b.min_sensitivity[k];
+      case EigenQuantity::kLargest: return b.max_sensitivity[k];
+      case EigenQuantity::kSpectralNorm: return std::fmax(b.min_sensitivity[k], b.max_sensitivity[k]);
+    }
+    return 0;
+  }
+
   // Both proven sides of the second-order bound (vertex_eigenvalue_bounds) narrow b's.
   // Bisection then follows the second-order form's sensitivities: the first-order slopes' widths
   // are mostly the dependency this form removes.
@@ -172,6 +202,12 @@ class MatrixEigenObjective : public bnb::Objective {
   // kinematic chain's dependency (cos^2 + sin^2, the rotations of composite inertias); E enters
   // as one more slope with offset 1. Both outer sides of its eigenvalue bounds narrow b's.
   void tighten_by_affine_form(const bnb::Box& box, const IntervalMatrixX& natural, EigenvalueBounds& b) const {
+    const EigenvalueBounds ab = affine_bounds(box, natural);
+    b.min_lower = std::fmax(b.min_lower, ab.min_lower);
+    b.max_upper = std::fmin(b.max_upper, ab.max_upper);
+  }
+
+  EigenvalueBounds affine_bounds(const bnb::Box& box, const IntervalMatrixX& natural) const {
     VectorX<Affine> x(n_);
     for (int k = 0; k < n_; ++k) x[k] = Affine::variable(box[k], k, n_);
     const MatrixX<Affine> a = f_(x);
@@ -188,9 +224,7 @@ class MatrixEigenObjective : public bnb::Objective {
       }
     am.centre = symmetric_part(am.centre);
     for (auto& s : am.slopes) s = symmetric_part(s);
-    const EigenvalueBounds ab = symmetric_eigenvalue_bounds(am, 30);
-    b.min_lower = std::fmax(b.min_lower, ab.min_lower);
-    b.max_upper = std::fmin(b.max_upper, ab.max_upper);
+    return symmetric_eigenvalue_bounds(am, 30);
   }
 
   // M on the box as nested duals (its value and slopes over the box, for the first-order
