@@ -19,14 +19,9 @@ def model_file($name): run($name).model_file // {
     "constants-rover-wrist": "models/rover/model-wrist.yaml",
     "info-rover-wrist": "models/rover/model-wrist.yaml" }[$name];
 def short_path: sub("^.*/shared/"; "shared/");
-# The constant of a row; k (42) from k_g, k_K and k_x: attained values below, proven bounds above.
+# The constant of a row; k (42) is fbverify's derived enclosure (`constants --json`, `derived`).
 def constant($row):
-  run($row.run).constants as $c
-  | if $row.constant == "k" then
-      { sense: "supremum", status: ([$c.k_g, $c.k_K, $c.k_x] | map(.status) | if index("not_proven") then "not_proven" else "derived" end),
-        lower: ($c.k_g.lower + $c.k_K.lower * $c.k_x.lower),
-        upper: ($c.k_g.upper + $c.k_K.upper * $c.k_x.upper) }
-    else $c[$row.constant] end;
+  if $row.constant == "k" then run($row.run).derived.k else run($row.run).constants[$row.constant] end;
 def lower_cell($c):
   if $c.sense == "value" then num($c.lower; "nearest")
   elif $c.status == "derived" then "\(num($c.lower; "down")) (from attained values)"

@@ -158,7 +158,7 @@ std::string advice_for_48(const ConditionConstants& c, const Interval& alpha, co
 AlphaRange alpha_range(const ConditionConstants& c) {
   RoundingScope rounding;
   AlphaRange r;
-  const Interval k = c.k_g + c.k_K * c.k_x;
+  const Interval k = c.k();
   const Interval d = positive_part(c.K_min - k);
   const Interval a = sqrt(d / c.lambda_max_H);
   // (50) solves (49) for alpha with a fixed coupling; the skew damping term grows with alpha,
@@ -208,7 +208,7 @@ std::vector<ConditionResult> evaluate_conditions(const ConditionConstants& c, co
   c47.advice = fmt::format("raise lambda_min(K_D) above {:.6g}", c47.threshold.upper());
   out.push_back(c47);
 
-  const Interval k = c.k_g + c.k_K * c.k_x;
+  const Interval k = c.k();
   const std::vector<std::string> suspension_uses = {"min_lambda_min_K_s", "lambda_max_H", "k_g", "k_K", "k_x"};
   ConditionResult c48 = make(ConditionId::k48, "min_{||x_p||<=k_x} lambda_min(K_s) > alpha^2 lambda_max(H) + k_g + k_K k_x", c.K_min,
                              sqr(alpha) * lam + k, suspension_uses);
@@ -270,7 +270,7 @@ std::optional<double> best_alpha(const ConditionConstants& c, const Gains& g, Co
   {
     RoundingScope rounding;
     const AlphaRange range = alpha_range(c);
-    const Interval a = sqrt(positive_part(c.K_min - (c.k_g + c.k_K * c.k_x)) / c.lambda_max_H);
+    const Interval a = sqrt(positive_part(c.K_min - c.k()) / c.lambda_max_H);
     ceiling = std::isfinite(a.upper()) && a.upper() > 0 ? a.upper() : 10.0;
     if (range.exists) floor = range.lower.upper(), ceiling = range.upper.lower();
   }

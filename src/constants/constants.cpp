@@ -10,9 +10,14 @@
 
 namespace fbv {
 
-const CertifiedConstant& ConstantsReport::get(const std::string& name) const {
+const CertifiedConstant* ConstantsReport::find(const std::string& name) const {
   for (const auto& c : constants)
-    if (c.name == name) return c;
+    if (c.name == name) return &c;
+  return nullptr;
+}
+
+const CertifiedConstant& ConstantsReport::get(const std::string& name) const {
+  if (const CertifiedConstant* c = find(name)) return *c;
   throw std::out_of_range("no constant named " + name);
 }
 

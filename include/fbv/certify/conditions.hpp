@@ -55,6 +55,7 @@ struct ConditionConstants {
   // max ||skew part|| of K_s and B_s over the passive domain (0 for symmetric suspensions).
   Interval skew_K{0.0}, skew_B{0.0};
   Interval coupling(const Interval& alpha) const { return suspension_coupling(k_K, k_x, skew_K, skew_B, alpha); }
+  Interval k() const { return k_of_gravity_and_springs(k_g, k_K, k_x); }
   bool complete = true;     // false when a constant is not proven (e.g. k_x): all undecided
   std::string missing;
 };

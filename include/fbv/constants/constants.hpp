@@ -44,6 +44,14 @@ struct CertifiedConstant {
   double conservative() const { return sense == Sense::kSupremum ? upper : lower; }
 };
 
+// k = k_g + k_K k_x (42): the bound on the gradient of the arm's gravity and the suspension's
+// spring force over D that (46)-(50) use. The one formula the conditions and the printed
+// constants share.
+template <class S>
+S k_of_gravity_and_springs(const S& k_g, const S& k_K, const S& k_x) {
+  return k_g + k_K * k_x;
+}
+
 struct ConstantsOptions {
   double relative_gap = 1e-3;
   double time_limit_seconds = 0;  // per constant; 0: none
@@ -58,6 +66,7 @@ struct ConstantsReport {
   std::vector<CertifiedConstant> constants;
 
   const CertifiedConstant& get(const std::string& name) const;
+  const CertifiedConstant* find(const std::string& name) const;  // nullptr: not computed
 };
 
 // One constant as an optimisation problem: the objective (its rigorous inclusion function and
