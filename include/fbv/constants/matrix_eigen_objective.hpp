@@ -8,8 +8,8 @@
 //
 // `F` is a generic callable: template <class S> MatrixX<S> operator()(const VectorX<S>& x), used
 // with S = double (estimates), Interval (the centre and the natural extension), Dual<Interval>
-// (box and derivatives) and, with an affine form, Affine. The matrix is symmetrised ((M + M^T) / 2) before its eigenvalues
-// are bounded.
+// (box and derivatives) and, with an affine form, Affine. The matrix is symmetrised
+// ((M + M^T) / 2) before its eigenvalues are bounded.
 #pragma once
 
 #include <Eigen/Eigenvalues>
@@ -59,6 +59,8 @@ class MatrixEigenObjective : public bnb::Objective {
   static constexpr int kMaxSecondOrderDimension = 4;
   MatrixEigenObjective(F f, int dimension, EigenQuantity q, BoxConstraint infeasible = {}, int taylor_order = 1)
       : f_(std::move(f)), n_(dimension), quantity_(q), infeasible_(std::move(infeasible)), taylor_order_(taylor_order) {
+    if (taylor_order_ >= 2 && kForms == MatrixForms::kAffine)
+      throw std::invalid_argument("MatrixEigenObjective: the second-order form refines the centred one, which kAffine drops");
     if (taylor_order_ >= 2 && n_ > kMaxSecondOrderDimension)
       throw std::invalid_argument("MatrixEigenObjective: the second-order form needs dimension <= " +
                                   std::to_string(kMaxSecondOrderDimension));
