@@ -64,7 +64,7 @@ find_library(TINYXML_LIBRARY tinyxml REQUIRED)
 # core, io and checker are the trusted part with the certificate's format (docs/architecture.md).
 fbv_layer(core LINK Eigen3::Eigen Boost::headers)
 target_include_directories(fbv_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/generated)
-fbv_layer(io DEPENDS core LINK fmt::fmt)
+fbv_layer(io DEPENDS core LINK fmt::fmt nlohmann_json::nlohmann_json)
 fbv_layer(linalg DEPENDS core)
 fbv_layer(model DEPENDS io linalg LINK yaml-cpp ${urdfdom_LIBRARIES} ${TINYXML_LIBRARY} fmt::fmt)
 target_include_directories(fbv_model PUBLIC ${urdfdom_INCLUDE_DIRS})

@@ -10,6 +10,7 @@
 
 #include "fbv/io/input_error.hpp"
 #include "fbv/io/input_file.hpp"
+#include "fbv/io/json_file.hpp"
 #include "fbv/io/output_file.hpp"
 
 namespace fbv {
@@ -202,10 +203,9 @@ RegionResult RegionFile::from_json(const nlohmann::json& j, const std::string& s
 }
 
 RegionResult RegionFile::read(const std::filesystem::path& file) {
-  const std::string text = read_input_file(file, kMaxModelFileBytes, "region file (the region.json of `fbverify region --out`)");
-  const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
-  if (j.is_discarded()) throw InputError({file.string()}, "malformed JSON: expected the region.json of `fbverify region --out`");
-  return from_json(j, file.string());
+  return from_json(read_json_file(file, kMaxModelFileBytes, "region file (the region.json of `fbverify region --out`)",
+                                  "the region.json of `fbverify region --out`"),
+                   file.string());
 }
 
 void RegionFile::write(const RegionResult& r, const std::filesystem::path& file) {

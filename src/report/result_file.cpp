@@ -9,6 +9,7 @@
 #include "fbv/core/interval.hpp"
 #include "fbv/io/input_error.hpp"
 #include "fbv/io/input_file.hpp"
+#include "fbv/io/json_file.hpp"
 #include "fbv/io/output_file.hpp"
 #include "fbv/report/result_file.hpp"
 #include "fbv/version.hpp"
@@ -108,10 +109,8 @@ Result ResultFile::from_json(const nlohmann::json& j, const std::string& source)
 }
 
 Result ResultFile::read(const std::filesystem::path& file) {
-  const std::string text = read_input_file(file, kMaxCertificateFileBytes, "result file");
-  const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
-  if (j.is_discarded()) throw InputError({file.string()}, "malformed JSON: expected the output of `fbverify --certify --json`");
-  return from_json(j, file.string());
+  return from_json(read_json_file(file, kMaxCertificateFileBytes, "result file", "the output of `fbverify --certify --json`"),
+                   file.string());
 }
 
 nlohmann::json ResultFile::to_json(const GainsVerdict& v, const Gains& gains, const RobotModel& robot,

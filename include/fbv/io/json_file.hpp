@@ -1,0 +1,17 @@
+// A JSON file that fbverify wrote (a result, a region.json), read whole as read_input_file does
+// and parsed; malformed JSON is an InputError naming the file and what was expected. Certificates
+// have their own stricter parser (duplicate keys refused, src/certify/certificate.cpp).
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace fbv {
+
+// `what`: the file's role, as for read_input_file; `expected`: what it should be, for the message.
+nlohmann::json read_json_file(const std::filesystem::path& file, std::size_t max_bytes, const std::string& what,
+                              const std::string& expected);
+
+}  // namespace fbv
