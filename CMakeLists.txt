@@ -74,7 +74,7 @@ fbv_layer(constants DEPENDS dynamics bnb LINK nlohmann_json::nlohmann_json fmt::
 fbv_layer(certify DEPENDS constants LINK yaml-cpp nlohmann_json::nlohmann_json fmt::fmt OpenSSL::Crypto)
 fbv_layer(checker DEPENDS certify LINK ${FBV_MPFI_LIBRARIES})
 fbv_layer(region DEPENDS certify)
-fbv_layer(report DEPENDS certify)
+fbv_layer(report DEPENDS region)
 fbv_layer(simulate DEPENDS region report LINK mujoco::mujoco TBB::tbb)
 fbv_layer(cli PROGRAM fbverify DEPENDS checker simulate LINK CLI11::CLI11)
 target_include_directories(fbverify PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
