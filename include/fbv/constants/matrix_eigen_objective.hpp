@@ -166,6 +166,7 @@ class MatrixEigenObjective : public bnb::Objective {
     const EigenvalueBounds b = affine_bounds(box, symmetric_part(f_(x)));
     bnb::Evaluation e;
     e.value = value_of(b);
+    if (b.min_sensitivity.empty() && b.max_sensitivity.empty()) return e;  // no eigenbasis: widest side
     for (int k = 0; k < n_; ++k) {
       const double r = box[k].radius();
       const double s = r > 0 ? sensitivity_of(b, k) / r : 0.0;
