@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
     std::printf("%s threads\n%-20s %10s %10s %9s %8s\n", run == 0 ? "1" : "all", "constant", "rel.gap", "boxes",
                 "seconds", "status");
     for (const auto& c : r.constants)
-      std::printf("%-20s %10.2e %10zu %9.3f %8s\n", c.name.c_str(), c.relative_gap(), c.boxes, c.seconds,
+      std::printf("%-20s %10.2e %10zu %9.3f %8s\n", c.name(), c.relative_gap(), c.boxes, c.seconds,
                   fbv::bnb::to_string(c.status));
   }
   std::printf("total wall: 1 thread %.2f s, all threads %.2f s, speed-up %.2f\n", wall[0], wall[1], wall[0] / wall[1]);

@@ -62,7 +62,7 @@ struct Best {
 
 class Sampler {
  public:
-  explicit Sampler(const fbv::ConstantProblem& p) : p_(p), maximize_(p.sense == fbv::Sense::kSupremum) {}
+  explicit Sampler(const fbv::ConstantProblem& p) : p_(p), maximize_(p.sense() == fbv::Sense::kSupremum) {}
 
   // The constant's function; NaN (infeasible, or no equilibrium found) counts as the worst value.
   double operator()(const double* x, Best& best) const {
@@ -158,16 +158,16 @@ Best random_sampling(const Sampler& s, double seconds, unsigned seed) {
 // How far a sampled value falls short of the certified bound on its side (relative): below the
 // upper bound of a supremum, above the lower bound of an infimum. Negative: beyond the bound.
 double shortfall(const fbv::CertifiedConstant& c, double v) {
-  const double bound = c.sense == fbv::Sense::kSupremum ? c.upper : c.lower;
-  const double diff = c.sense == fbv::Sense::kSupremum ? bound - v : v - bound;
+  const double bound = c.sense() == fbv::Sense::kSupremum ? c.upper : c.lower;
+  const double diff = c.sense() == fbv::Sense::kSupremum ? bound - v : v - bound;
   return bound == 0 ? diff : diff / std::fabs(bound);
 }
 
 // How far a value falls short of fbverify's attained side (the rigorous value at its witness:
 // lower for a supremum, upper for an infimum). Positive: the exact constant is provably beyond v.
 double below_attained(const fbv::CertifiedConstant& c, double v) {
-  const double attained = c.sense == fbv::Sense::kSupremum ? c.lower : c.upper;
-  const double diff = c.sense == fbv::Sense::kSupremum ? attained - v : v - attained;
+  const double attained = c.sense() == fbv::Sense::kSupremum ? c.lower : c.upper;
+  const double diff = c.sense() == fbv::Sense::kSupremum ? attained - v : v - attained;
   return attained == 0 ? diff : diff / std::fabs(attained);
 }
 
@@ -208,12 +208,12 @@ void check(const fbv::CertifiedConstant& c, const fbv::ConstantProblem& p, const
     if (w.valid) {
       const fbv::Interval lo = p.to_constant ? p.to_constant(w.value.lower()) : fbv::Interval(w.value.lower());
       const fbv::Interval hi = p.to_constant ? p.to_constant(w.value.upper()) : fbv::Interval(w.value.upper());
-      const bool certain = c.sense == fbv::Sense::kSupremum ? lo.lower() > c.upper : hi.upper() < c.lower;
+      const bool certain = c.sense() == fbv::Sense::kSupremum ? lo.lower() > c.upper : hi.upper() < c.lower;
       rigorous = "rigorous enclosure [" + num("%.17g", lo.lower()) + ", " + num("%.17g", hi.upper()) + "]" +
                  (certain ? ": CERTAINLY BEYOND THE BOUND" : ": overlaps the bound (rounding of the estimate)");
     }
   }
-  out.push_back({c.name, method, point_text(p, b.point), b.value, rigorous});
+  out.push_back({c.name(), method, point_text(p, b.point), b.value, rigorous});
 }
 
 std::map<std::string, double> read_authors(const std::string& path) {
@@ -290,10 +290,11 @@ void authors_table(const std::vector<Computed>& ours, const std::string& path) {
       if (name == "total_mass") {
         e = m.robot->total_mass;
       } else if (name == "k") {
-        e = enclosure(m.report->get("k_g")) + enclosure(m.report->get("k_K")) * enclosure(m.report->get("k_x"));
-      } else {
-        for (const auto& c : m.report->constants)
-          if (c.name == name) e = enclosure(c);
+        using enum fbv::ConstantId;
+        e = fbv::k_of_gravity_and_springs(enclosure(m.report->get(kKg)), enclosure(m.report->get(kKK)),
+                                          enclosure(m.report->get(kKx)));
+      } else if (const fbv::CertifiedConstant* c = m.report->find(*fbv::constant_id_of(name))) {
+        e = enclosure(*c);
       }
       if (e)
         std::printf(" %s | %s |", cell(*e).c_str(), compare(t->second, *e).c_str());
@@ -342,7 +343,7 @@ int main(int argc, char** argv) {
   co.time_limit_seconds = o.time_limit;
   co.threads = o.threads;
   const fbv::ConstantsReport report = fbv::compute_constants(robot, co);
-  const double k_x_radius = robot.n_passive > 0 ? report.get("k_x").upper : 0;
+  const double k_x_radius = robot.n_passive > 0 ? report.get(fbv::ConstantId::kKx).upper : 0;
 
   std::printf("### %s (`%s`, %d coordinates: %d passive, %d active)\n\n", robot.name.c_str(), o.model.c_str(), robot.nq(),
               robot.n_passive, robot.n_active);
@@ -352,7 +353,7 @@ int main(int argc, char** argv) {
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   std::vector<Violation> violations;
   for (const auto& c : report.constants) {
-    const fbv::ConstantProblem p = fbv::constant_problem(robot, c.name, k_x_radius);
+    const fbv::ConstantProblem p = fbv::constant_problem(robot, c.id, k_x_radius);
     const Sampler s(p);
     const Best single = single_start(s, o.max_evaluations);
     const Best multi = multi_start(s, o.starts, o.seed, o.max_evaluations);
@@ -361,8 +362,8 @@ int main(int argc, char** argv) {
     check(c, p, "NM-multi", multi, violations);
     check(c, p, "random", random, violations);
     const bool budget = c.status == fbv::bnb::Status::kBudgetExhausted;
-    std::printf("| %s%s | %s | [%.7g, %.7g]%s | %.2f%s | %s | %s | %s | %s | %.2f (%ld evals) | %s | %ld | %s | %s |\n", c.name.c_str(),
-                c.valid ? "" : " (NOT PROVEN)", c.sense == fbv::Sense::kSupremum ? "sup" : "inf", c.lower, c.upper,
+    std::printf("| %s%s | %s | [%.7g, %.7g]%s | %.2f%s | %s | %s | %s | %s | %.2f (%ld evals) | %s | %ld | %s | %s |\n", c.name(),
+                c.valid ? "" : " (NOT PROVEN)", c.sense() == fbv::Sense::kSupremum ? "sup" : "inf", c.lower, c.upper,
                 budget ? num(" (gap %.1e)", c.relative_gap()).c_str() : "", c.seconds, budget ? " (limit)" : "",
                 value_cell(single).c_str(), percent(shortfall(c, single.value)).c_str(), value_cell(multi).c_str(),
                 percent(shortfall(c, multi.value)).c_str(), multi.seconds, multi.evaluations, value_cell(random).c_str(),
@@ -395,7 +396,7 @@ int main(int argc, char** argv) {
     for (std::size_t i = 0; i < robots.size(); ++i) {
       std::printf("\nfbverify on `%s`, for the table above:", o.authors_models[i].c_str());
       for (const auto& c : reports[i].constants)
-        std::printf(" %s %.2f s%s%s;", c.name.c_str(), c.seconds,
+        std::printf(" %s %.2f s%s%s;", c.name(), c.seconds,
                     c.status == fbv::bnb::Status::kBudgetExhausted ? num(" (limit, gap %.1e)", c.relative_gap()).c_str() : "",
                     c.valid ? "" : " NOT PROVEN");
       std::printf("\n");

@@ -79,25 +79,25 @@ int main(int argc, char** argv) {
   fbv::ConstantsOptions o;
   o.relative_gap = argc > 2 ? std::atof(argv[2]) : 1e-3;
   o.time_limit_seconds = argc > 3 ? std::atof(argv[3]) : 30;
-  const auto& names = fbv::constants_the_conditions_use();
+  const auto& ids = fbv::constants_the_conditions_use();
   const auto dir = std::filesystem::temp_directory_path() / fmt::format("fbv-scaling-{}", ::getpid());
   std::printf("Constants of the conditions (45)-(50) to a relative gap of %.0e (budget %.0f s per constant), all threads.\n\n",
               o.relative_gap, o.time_limit_seconds);
   std::string header = "| active joints | dimension |";
   std::string rule = "|---|---|";
-  for (const auto& n : names) {
-    header += fmt::format(" {} s (gap) |", n);
+  for (const fbv::ConstantId id : ids) {
+    header += fmt::format(" {} s (gap) |", fbv::to_string(id));
     rule += "---|";
   }
   std::printf("%s total s |\n%s---|\n", header.c_str(), rule.c_str());
   for (int active = 2; active <= 6; ++active) {
     const fbv::RobotModel robot = fbv::load_robot_model(write_model(rover, dir / std::to_string(active), active));
     const auto start = std::chrono::steady_clock::now();
-    const fbv::ConstantsReport r = fbv::compute_constants(robot, o, names);
+    const fbv::ConstantsReport r = fbv::compute_constants(robot, o, ids);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::string row = fmt::format("| {} | {} |", active, robot.nq());
-    for (const auto& n : names) {
-      const auto& c = r.get(n);
+    for (const fbv::ConstantId id : ids) {
+      const auto& c = r.get(id);
       row += fmt::format(" {:.2f} ({:.0e}{}) |", c.seconds, c.relative_gap(),
                          c.status == fbv::bnb::Status::kGapReached ? "" : ", budget");
     }

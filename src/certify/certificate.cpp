@@ -131,6 +131,11 @@ class Reader {
       if (s == to_string(t)) return t;
     fail(f.path, "expected \"holds\", \"violated\" or \"undecided\"");
   }
+  ConstantId constant_id(const Field& f) const {
+    const std::string s = text(f);
+    if (const auto id = constant_id_of(s)) return *id;
+    fail(f.path, "`" + s + "` is not a constant fbverify certifies");
+  }
   ConditionId condition_id(const Field& f) const {
     const std::string s = text(f);
     for (ConditionId id : kConditionIds)
@@ -216,7 +221,7 @@ class Reader {
       const Field e = at(constants, i);
       keys(e, {"name", "sense", "enclosure", "valid", "witness", "cover"});
       CertificateConstant k;
-      k.name = text(at(e, "name"));
+      k.id = constant_id(at(e, "name"));
       k.sense = sense(at(e, "sense"));
       const Interval enclosure = interval(at(e, "enclosure"));
       k.lower = enclosure.lower();
@@ -327,7 +332,7 @@ std::string CertificateFile::to_text(const Certificate& c) {
   for (const auto& k : c.constants) {
     Json witness = Json::array();
     for (const auto& [name, v] : k.witness) witness.push_back({{"name", name}, {"value", hex(v)}});
-    j["constants"].push_back({{"name", k.name}, {"sense", sense_name(k.sense)}, {"enclosure", hex_pair(k.lower, k.upper)},
+    j["constants"].push_back({{"name", to_string(k.id)}, {"sense", sense_name(k.sense)}, {"enclosure", hex_pair(k.lower, k.upper)},
                               {"valid", k.valid}, {"witness", witness}, {"cover", cover_json(k)}});
   }
   return j.dump(1) + "\n";
@@ -362,9 +367,9 @@ Certificate make_certificate(const CertificateInputs& in, const std::filesystem:
   c.alpha = in.alpha;
   c.alpha_chosen = in.alpha_chosen;
   c.assume_integral = in.gains.assume_integral;
-  for (const std::string& name : constants_the_conditions_use()) {
-    const CertifiedConstant& k = in.constants.get(name);
-    c.constants.push_back({k.name, k.sense, k.lower, k.upper, k.valid, k.witness, k.cover_coordinates, k.cover});
+  for (const ConstantId id : constants_the_conditions_use()) {
+    const CertifiedConstant& k = in.constants.get(id);
+    c.constants.push_back({k.id, k.sense(), k.lower, k.upper, k.valid, k.witness, k.cover_coordinates, k.cover});
   }
   for (const auto& r : in.conditions) c.conditions.push_back({r.id, r.truth, r.decides, r.value, r.threshold, r.margin});
   c.verdict = in.verdict;

@@ -28,7 +28,7 @@ Interval smallest_eigenvalue(const IntervalMatrixX& m) {
 }
 
 ConditionResult make(ConditionId id, std::string statement, const Interval& value, const Interval& threshold,
-                     std::vector<std::string> uses) {
+                     std::vector<ConstantId> uses) {
   ConditionResult r;
   r.id = id;
   r.statement = std::move(statement);
@@ -78,10 +78,10 @@ const char* to_string(Verdict v) {
   return "?";
 }
 
-const std::vector<std::string>& constants_the_conditions_use() {
-  static const std::vector<std::string> names{"lambda_max_H",       "k_g",          "k_K",         "k_x",
-                                              "min_lambda_min_K_s", "min_lambda_min_B_s", "max_skew_K_s", "max_skew_B_s"};
-  return names;
+const std::vector<ConstantId>& constants_the_conditions_use() {
+  using enum ConstantId;
+  static const std::vector<ConstantId> ids{kLambdaMaxH, kKg, kKK, kKx, kMinLambdaMinKs, kMinLambdaMinBs, kMaxSkewKs, kMaxSkewBs};
+  return ids;
 }
 
 void require_suspension(const RobotModel& robot) {
@@ -93,28 +93,29 @@ void require_suspension(const RobotModel& robot) {
 ConditionConstants condition_constants(const ConstantsReport& report) {
   RoundingScope rounding;
   ConditionConstants c;
-  for (const std::string& name : constants_the_conditions_use()) {
-    const CertifiedConstant& k = report.get(name);
+  using enum ConstantId;
+  for (const ConstantId id : constants_the_conditions_use()) {
+    const CertifiedConstant& k = report.get(id);
     if (!k.valid) {
       c.complete = false;
-      c.missing += std::string(c.missing.empty() ? "" : ", ") + name;
+      c.missing += std::string(c.missing.empty() ? "" : ", ") + to_string(id);
     }
   }
-  c.lambda_max_H = enclosure(report.get("lambda_max_H"));
-  c.k_g = enclosure(report.get("k_g"));
-  c.k_K = enclosure(report.get("k_K"));
-  c.k_x = enclosure(report.get("k_x"));
-  c.skew_K = enclosure(report.get("max_skew_K_s"));
-  c.skew_B = enclosure(report.get("max_skew_B_s"));
+  c.lambda_max_H = enclosure(report.get(kLambdaMaxH));
+  c.k_g = enclosure(report.get(kKg));
+  c.k_K = enclosure(report.get(kKK));
+  c.k_x = enclosure(report.get(kKx));
+  c.skew_K = enclosure(report.get(kMaxSkewKs));
+  c.skew_B = enclosure(report.get(kMaxSkewBs));
   // An infimum over ||x_p|| <= k_x: its witness bounds the exact value from above only if it
   // lies in the smallest ball k_x can give, ||x_p|| <= k_x.lower.
-  for (const char* name : {"min_lambda_min_K_s", "min_lambda_min_B_s"}) {
-    const CertifiedConstant& k = report.get(name);
+  for (const ConstantId id : {kMinLambdaMinKs, kMinLambdaMinBs}) {
+    const CertifiedConstant& k = report.get(id);
     Interval norm_sq(0.0);
     for (const auto& [coordinate, v] : k.witness) norm_sq += sqr(Interval(v));
     const bool inside = certainly_le(norm_sq, sqr(Interval(c.k_x.lower())));
     const Interval e = Interval(k.lower, inside ? k.upper : kInf);
-    (std::string(name) == "min_lambda_min_K_s" ? c.K_min : c.B_min) = e;
+    (id == kMinLambdaMinKs ? c.K_min : c.B_min) = e;
   }
   return c;
 }
@@ -193,23 +194,24 @@ std::vector<ConditionResult> evaluate_conditions(const ConditionConstants& c, co
 
   const IntervalMatrixX reduced = g.K_P - g.K_I / alpha;
   ConditionResult c46 = make(ConditionId::k46, "lambda_min(K_P - K_I/alpha) > alpha^2 lambda_max(H) + k_g", smallest_eigenvalue(reduced),
-                             sqr(alpha) * lam + c.k_g, {"lambda_max_H", "k_g"});
+                             sqr(alpha) * lam + c.k_g, {ConstantId::kLambdaMaxH, ConstantId::kKg});
   c46.advice = fmt::format("raise lambda_min(K_P - K_I/alpha) above {:.6g} (for K_P = p*I, K_I = i*I: p > {:.6g} + i/alpha)",
                            c46.threshold.upper(), c46.threshold.upper());
   out.push_back(c46);
 
   ConditionResult printed = make(ConditionId::k46Printed, "lambda_min(K_P) > alpha^2 lambda_max(H) + lambda_min(K_I)/alpha + k_g "
                                                "(as printed; valid only for K_I a multiple of I)",
-                                 kp, sqr(alpha) * lam + ki / alpha + c.k_g, {"lambda_max_H", "k_g"});
+                                 kp, sqr(alpha) * lam + ki / alpha + c.k_g, {ConstantId::kLambdaMaxH, ConstantId::kKg});
   printed.decides = false;
   out.push_back(printed);
 
-  ConditionResult c47 = make(ConditionId::k47, "lambda_min(K_D) > alpha lambda_max(H)", kd, alpha * lam, {"lambda_max_H"});
+  ConditionResult c47 = make(ConditionId::k47, "lambda_min(K_D) > alpha lambda_max(H)", kd, alpha * lam, {ConstantId::kLambdaMaxH});
   c47.advice = fmt::format("raise lambda_min(K_D) above {:.6g}", c47.threshold.upper());
   out.push_back(c47);
 
   const Interval k = c.k();
-  const std::vector<std::string> suspension_uses = {"min_lambda_min_K_s", "lambda_max_H", "k_g", "k_K", "k_x"};
+  using enum ConstantId;
+  const std::vector<ConstantId> suspension_uses = {kMinLambdaMinKs, kLambdaMaxH, kKg, kKK, kKx};
   ConditionResult c48 = make(ConditionId::k48, "min_{||x_p||<=k_x} lambda_min(K_s) > alpha^2 lambda_max(H) + k_g + k_K k_x", c.K_min,
                              sqr(alpha) * lam + k, suspension_uses);
   c48.advice = advice_for_48(c, alpha, k);
@@ -218,7 +220,7 @@ std::vector<ConditionResult> evaluate_conditions(const ConditionConstants& c, co
   const Interval d = positive_part(c.K_min - k);
   ConditionResult c49 = make(ConditionId::k49, "min lambda_min(B_s) > alpha lambda_max(H) + (k_K k_x + skew)^2 / (4 alpha (K - k))", c.B_min,
                              alpha * lam + sqr(c.coupling(alpha)) / (Interval(4.0) * alpha * d), suspension_uses);
-  for (const char* name : {"min_lambda_min_B_s", "max_skew_K_s", "max_skew_B_s"}) c49.uses.push_back(name);
+  for (const ConstantId id : {kMinLambdaMinBs, kMaxSkewKs, kMaxSkewBs}) c49.uses.push_back(id);
   c49.advice = "a property of the suspension and alpha: choose alpha inside (50), or shrink the passive domain";
   out.push_back(c49);
 

@@ -15,17 +15,17 @@ namespace {
 // The constants the verdict hangs on and that more search may tighten: those an undecided,
 // deciding condition uses whose search ran out of budget (with k_x come the minima over its
 // ball, which are searched over the ball of the k_x they get).
-std::vector<std::string> constants_to_refine(const GainsVerdict& v) {
-  std::vector<std::string> out;
-  const auto add = [&out](const std::string& name) {
-    if (std::find(out.begin(), out.end(), name) == out.end()) out.push_back(name);
+std::vector<ConstantId> constants_to_refine(const GainsVerdict& v) {
+  std::vector<ConstantId> out;
+  const auto add = [&out](ConstantId id) {
+    if (std::find(out.begin(), out.end(), id) == out.end()) out.push_back(id);
   };
   for (const auto& c : v.conditions)
     if (c.decides && c.truth == Truth::kUndecided)
-      for (const auto& name : c.uses)
-        if (v.report.get(name).status != bnb::Status::kGapReached) add(name);
-  if (std::find(out.begin(), out.end(), "k_x") != out.end())
-    for (const char* ball : {"min_lambda_min_K_s", "min_lambda_min_B_s"}) add(ball);
+      for (const ConstantId id : c.uses)
+        if (v.report.get(id).status != bnb::Status::kGapReached) add(id);
+  if (std::find(out.begin(), out.end(), ConstantId::kKx) != out.end())
+    for (const ConstantId ball : {ConstantId::kMinLambdaMinKs, ConstantId::kMinLambdaMinBs}) add(ball);
   return out;
 }
 
@@ -35,11 +35,11 @@ GainsVerdict certify_gains(const RobotModel& robot, const Gains& gains, const Co
                            const std::vector<CertifiedConstant>& proven, double decide_within_seconds) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
-  const auto& names = constants_the_conditions_use();
-  GainsVerdict v = verdict_on_constants(compute_constants(robot, options, names, proven), gains);
+  const auto& ids = constants_the_conditions_use();
+  GainsVerdict v = verdict_on_constants(compute_constants(robot, options, ids, proven), gains);
   ConstantsOptions round = options;
   while (v.verdict == Verdict::kInconclusive && decide_within_seconds > 0) {
-    const std::vector<std::string> refine = constants_to_refine(v);
+    const std::vector<ConstantId> refine = constants_to_refine(v);
     if (refine.empty()) break;
     round.time_limit_seconds *= 2;
     round.max_boxes *= 2;
@@ -49,10 +49,10 @@ GainsVerdict certify_gains(const RobotModel& robot, const Gains& gains, const Co
     if (spent + round.time_limit_seconds * static_cast<double>(refine.size()) > decide_within_seconds) break;
     std::vector<CertifiedConstant> kept;
     for (const auto& c : v.report.constants)
-      if (std::find(refine.begin(), refine.end(), c.name) == refine.end()) kept.push_back(c);
-    std::vector<std::vector<std::string>> refinements = std::move(v.refinements);
+      if (std::find(refine.begin(), refine.end(), c.id) == refine.end()) kept.push_back(c);
+    std::vector<std::vector<ConstantId>> refinements = std::move(v.refinements);
     refinements.push_back(refine);
-    v = verdict_on_constants(compute_constants(robot, round, names, kept), gains);
+    v = verdict_on_constants(compute_constants(robot, round, ids, kept), gains);
     v.refinements = std::move(refinements);
   }
   return v;

@@ -41,7 +41,7 @@ constexpr double kExactTighterSlack = 1e-6;
 enum class Confirming { kLower, kHigher };
 
 // The minima over ||x_p|| <= k_x: replayed over the ball of the re-derived k_x.
-bool over_the_k_x_ball(const std::string& name) { return name == "min_lambda_min_K_s" || name == "min_lambda_min_B_s"; }
+bool over_the_k_x_ball(ConstantId id) { return info_of(id).domain == ConstantDomain::kKxBall; }
 
 bool same_interval(const Interval& a, const Interval& b) { return a.lower() == b.lower() && a.upper() == b.upper(); }
 
@@ -129,10 +129,10 @@ class Replay {
   // The constant, recomputed from its cover and witness; nullopt when the cover is not a cover
   // of the constant's own problem (nothing to replay).
   std::optional<CertifiedConstant> constant(const RobotModel& robot, const CertificateConstant& e, const ConstantProblem& p) {
-    const std::string& name = e.name;
-    const bool supremum = p.sense == Sense::kSupremum;
+    const std::string name = to_string(e.id);
+    const bool supremum = p.sense() == Sense::kSupremum;
     const char* sense = supremum ? "a supremum" : "an infimum";
-    bool shape = require(e.sense == p.sense, name + ": the certificate does not call it " + sense + ", which it is");
+    bool shape = require(e.sense == p.sense(), name + ": the certificate does not call it " + sense + ", which it is");
     bool same_domain = e.cover_coordinates == p.coordinates && e.cover.domain.size() == p.domain.size();
     for (std::size_t i = 0; same_domain && i < p.domain.size(); ++i) same_domain = same_interval(e.cover.domain[i], p.domain[i]);
     shape = require(same_domain, fmt::format("{}: the cover's domain is not the constant's ({} coordinates {}, with their ranges)",
@@ -158,8 +158,7 @@ class Replay {
     const auto attained = witness_value(robot, e, p);
     if (!attained) return std::nullopt;
     CertifiedConstant c;
-    c.name = name;
-    c.sense = p.sense;
+    c.id = e.id;
     c.lower = supremum ? attained->lower() : proven.lower();
     c.upper = supremum ? proven.upper() : attained->upper();
     c.witness = e.witness;
@@ -169,8 +168,8 @@ class Replay {
                                                  supremum ? c.lower : c.upper, supremum ? c.upper : c.lower)))
       return std::nullopt;
     const bool agree = agrees(c.lower, e.lower, Confirming::kHigher) && agrees(c.upper, e.upper, Confirming::kLower);
-    c.valid = name != "k_x" || !equilibria_may_reach_passive_boundary(robot, e.cover);
-    const bool ball = over_the_k_x_ball(name);
+    c.valid = e.id != ConstantId::kKx || !equilibria_may_reach_passive_boundary(robot, e.cover);
+    const bool ball = over_the_k_x_ball(e.id);
     std::string line = fmt::format("{}: {} over its {} coordinates{}; {} leaves partition the domain; re-derived [{:.{}g}, {:.{}g}]{}",
                                    name, sense, p.coordinates.size(),
                                    ball ? fmt::format(" with ||x_p|| <= {:.17g}", ball_radius_) : std::string(), leaves.size(),
@@ -232,7 +231,7 @@ class Replay {
   // The constant's value at the witness (an enclosure), which lies in the problem's domain; a
   // witness under a payload range names the admissible payload it was attained at.
   std::optional<Interval> witness_value(const RobotModel& robot, const CertificateConstant& e, const ConstantProblem& p) {
-    const std::string& name = e.name;
+    const std::string name = to_string(e.id);
     const std::size_t n = p.coordinates.size();
     bool ok = e.witness.size() >= n;
     std::vector<double> point;
@@ -251,11 +250,11 @@ class Replay {
                          extra == witness_entries(candidates, *index);
       if (!require(known, name + ": the witness's payload is not one of the model's admissible payload candidates")) return std::nullopt;
       at.emplace(at_payload(robot, candidates[*index]));
-      at_problem.emplace(constant_problem(*at, name, ball_radius_));
+      at_problem.emplace(constant_problem(*at, e.id, ball_radius_));
     }
     RoundingScope rounding;
     const bnb::Witness w = (at_problem ? *at_problem : p).objective->witness(point);
-    const bool supremum = p.sense == Sense::kSupremum;
+    const bool supremum = p.sense() == Sense::kSupremum;
     if (!require(w.valid, name + ": the witness is not a feasible point")) return std::nullopt;
     return to_constant(p, supremum ? w.value.lower() : w.value.upper());
   }
@@ -301,21 +300,21 @@ ReusedConstants reuse_certified_constants(const fs::path& file, const RobotModel
   Replay replay(report, {});
   std::vector<std::string> reused, searched;
   bool have_k_x = false;
-  std::vector<std::string> order = constants_the_conditions_use();
-  std::stable_partition(order.begin(), order.end(), [](const std::string& n) { return n == "k_x"; });
-  for (const std::string& name : order) {
-    const auto entry = std::find_if(cert.constants.begin(), cert.constants.end(), [&](const auto& e) { return e.name == name; });
-    const bool ball = over_the_k_x_ball(name);
+  std::vector<ConstantId> order = constants_the_conditions_use();
+  std::stable_partition(order.begin(), order.end(), [](ConstantId id) { return id == ConstantId::kKx; });
+  for (const ConstantId id : order) {
+    const auto entry = std::find_if(cert.constants.begin(), cert.constants.end(), [&](const auto& e) { return e.id == id; });
+    const bool ball = over_the_k_x_ball(id);
     std::optional<CertifiedConstant> c;
     const std::size_t failed_before = report.failed.size();
     if (entry != cert.constants.end() && (!ball || have_k_x))
-      c = replay.constant(robot, *entry, constant_problem(robot, name, ball ? replay.ball_radius_ : 0.0));
+      c = replay.constant(robot, *entry, constant_problem(robot, id, ball ? replay.ball_radius_ : 0.0));
     if (!c || report.failed.size() != failed_before || !c->valid) {
-      searched.push_back(name);
+      searched.push_back(to_string(id));
       continue;
     }
-    if (name == "k_x") have_k_x = true, replay.ball_radius_ = c->upper;
-    reused.push_back(name);
+    if (id == ConstantId::kKx) have_k_x = true, replay.ball_radius_ = c->upper;
+    reused.push_back(to_string(id));
     out.constants.push_back(std::move(*c));
   }
   if (!reused.empty())
@@ -370,23 +369,24 @@ CheckReport check_certificate(const fs::path& file, const CheckOptions& options)
 
   // Exactly the constants the conditions use, each once; k_x first (its bound is the radius of
   // the minima over ||x_p|| <= k_x).
-  const std::vector<std::string>& needed = constants_the_conditions_use();
+  const std::vector<ConstantId>& needed = constants_the_conditions_use();
   std::vector<const CertificateConstant*> entries;
   bool complete = true;
-  for (const std::string& name : needed) {
-    const auto n = std::count_if(cert.constants.begin(), cert.constants.end(), [&](const auto& e) { return e.name == name; });
-    const auto it = std::find_if(cert.constants.begin(), cert.constants.end(), [&](const auto& e) { return e.name == name; });
-    complete = replay.require(n == 1, name + (n == 0 ? " is missing" : " appears more than once")) && complete;
+  for (const ConstantId id : needed) {
+    const auto n = std::count_if(cert.constants.begin(), cert.constants.end(), [&](const auto& e) { return e.id == id; });
+    const auto it = std::find_if(cert.constants.begin(), cert.constants.end(), [&](const auto& e) { return e.id == id; });
+    complete = replay.require(n == 1, std::string(to_string(id)) + (n == 0 ? " is missing" : " appears more than once")) && complete;
     if (n >= 1) entries.push_back(&*it);
   }
   for (const auto& e : cert.constants)
-    if (std::find(needed.begin(), needed.end(), e.name) == needed.end())
-      complete = replay.expect(false, e.name + " is not a constant the conditions use: a certificate carries exactly those");
-  std::stable_partition(entries.begin(), entries.end(), [](const auto* e) { return e->name == "k_x"; });
+    if (std::find(needed.begin(), needed.end(), e.id) == needed.end())
+      complete = replay.expect(false, std::string(to_string(e.id)) +
+                                          " is not a constant the conditions use: a certificate carries exactly those");
+  std::stable_partition(entries.begin(), entries.end(), [](const auto* e) { return e->id == ConstantId::kKx; });
   ConstantsReport constants;
   for (const CertificateConstant* e : entries) {
-    const bool ball = over_the_k_x_ball(e->name);
-    const ConstantProblem problem = constant_problem(*robot, e->name, ball ? replay.ball_radius_ : 0.0);
+    const bool ball = over_the_k_x_ball(e->id);
+    const ConstantProblem problem = constant_problem(*robot, e->id, ball ? replay.ball_radius_ : 0.0);
     const auto c = replay.constant(*robot, *e, problem);
     if (!c) {
       complete = false;
@@ -395,7 +395,7 @@ CheckReport check_certificate(const fs::path& file, const CheckOptions& options)
     // The minima must hold over the ball of the k_x the conditions use, the re-derived one; the
     // cover was searched over the claimed one's ball. The larger holds both (--exact may move
     // k_x by an ulp either way), and is what the minima are replayed over.
-    if (e->name == "k_x") replay.ball_radius_ = std::fmax(c->upper, e->upper);
+    if (e->id == ConstantId::kKx) replay.ball_radius_ = std::fmax(c->upper, e->upper);
     constants.constants.push_back(*c);
   }
   if (!complete) return report;

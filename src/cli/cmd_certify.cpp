@@ -55,8 +55,8 @@ void print_screen(const GainsVerdict& v, const Gains& gains, const RobotModel& r
                              l.file, l.line, l.message);
   std::cout << "\nValues are the conservative sides of certified enclosures (margin > 0 proves the condition).\n";
   double limit = time_limit;
-  for (const auto& names : v.refinements)
-    std::cout << fmt::format("Refined: {} searched again for {:g} s each.\n", fmt::join(names, ", "), limit *= 2);
+  for (const auto& ids : v.refinements)
+    std::cout << fmt::format("Refined: {} searched again for {:g} s each.\n", fmt::join(names_of(ids), ", "), limit *= 2);
 }
 
 // The output files' formats and folders are checked before the search, not after it.

@@ -24,10 +24,17 @@ std::string witness_text(const CertifiedConstant& c) {
   return s;
 }
 
+std::vector<std::string> every_constant_name() {
+  std::vector<std::string> names;
+  for (const ConstantInfo& c : constant_table()) names.emplace_back(c.name);
+  return names;
+}
+
 int constants(const ConstantsArgs& a) {
   const RobotModel robot = load_model(a.model);
-  const ConstantsReport report =
-      compute_constants(robot, constants_options(a.search, a.json), a.only);
+  std::vector<ConstantId> only;
+  for (const std::string& name : a.only) only.push_back(*constant_id_of(name));  // --only checked the names
+  const ConstantsReport report = compute_constants(robot, constants_options(a.search, a.json), only);
   if (a.json) {
     std::cout << constants_to_json(report).dump(2) << "\n";
     return exit_code::kSuccess;
@@ -35,7 +42,7 @@ int constants(const ConstantsArgs& a) {
   std::cout << fmt::format("{:<20} {:>14} {:>14} {:>9} {:>9} {:>8}  {}\n", "constant", "lower", "upper", "rel.gap",
                            "boxes", "seconds", "witness");
   for (const auto& c : report.constants) {
-    std::cout << fmt::format("{:<20} {:>14.8g} {:>14.8g} {:>9.2e} {:>9} {:>8.2f}  {}{}\n", c.name, c.lower, c.upper,
+    std::cout << fmt::format("{:<20} {:>14.8g} {:>14.8g} {:>9.2e} {:>9} {:>8.2f}  {}{}\n", c.name(), c.lower, c.upper,
                              c.relative_gap(), c.boxes, c.seconds, witness_text(c),
                              c.status == bnb::Status::kBudgetExhausted ? "  [budget exhausted]" : "");
     if (!c.valid) std::cout << "    NOT PROVEN: " << c.note << "\n";
@@ -51,7 +58,7 @@ void register_constants(CLI::App& app, CommandRunner& runner) {
   cmd->add_option("model", args.model, "model file (YAML)")->required();
   add_search_options(cmd, args.search);
   cmd->add_option("--only", args.only, "compute only these constants (repeatable; k_x is added when a ball minimum needs it)")
-      ->check(CLI::IsMember(constant_names()));
+      ->check(CLI::IsMember(every_constant_name()));
   cmd->add_flag("--json", args.json, "JSON output");
   cmd->callback([&runner] { runner = [] { return guarded([] { return constants(args); }); }; });
 }

@@ -4,21 +4,22 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "fbv/io/input_error.hpp"
 
 namespace fbv {
 
-const CertifiedConstant* ConstantsReport::find(const std::string& name) const {
+const CertifiedConstant* ConstantsReport::find(ConstantId id) const {
   for (const auto& c : constants)
-    if (c.name == name) return &c;
+    if (c.id == id) return &c;
   return nullptr;
 }
 
-const CertifiedConstant& ConstantsReport::get(const std::string& name) const {
-  if (const CertifiedConstant* c = find(name)) return *c;
-  throw std::out_of_range("no constant named " + name);
+const CertifiedConstant& ConstantsReport::get(ConstantId id) const {
+  if (const CertifiedConstant* c = find(id)) return *c;
+  throw std::logic_error(std::string("the report has no ") + to_string(id) + ": it was not asked for");
 }
 
 double ConstantProblem::estimate(std::span<const double> x) const {
@@ -28,23 +29,18 @@ double ConstantProblem::estimate(std::span<const double> x) const {
   return to_constant(v).midpoint();
 }
 
-namespace {
-ConstantProblem rigid_body_problem(const RobotModel& robot, const std::string& name) {
-  if (name == "lambda_max_H" || name == "lambda_min_H") return detail::mass_matrix_problem(robot, name);
-  if (name == "max_norm_g" || name == "k_g") return detail::gravity_problem(robot, name);
-  if (name == "k_C") return detail::coriolis_problem(robot);
-  return detail::equilibrium_problem(robot);
-}
-}  // namespace
-
-ConstantProblem constant_problem(const RobotModel& robot, const std::string& name, double ball_radius) {
-  for (const char* rigid : {"lambda_max_H", "lambda_min_H", "max_norm_g", "k_g", "k_C", "k_x"}) {
-    if (name != rigid) continue;
-    ConstantProblem p = rigid_body_problem(robot, name);
-    if (robot.payload && !robot.payload->is_point()) detail::witness_at_admissible_payloads(p, robot);
-    return p;
+ConstantProblem constant_problem(const RobotModel& robot, ConstantId id, double ball_radius) {
+  ConstantProblem p;
+  switch (info_of(id).family) {
+    case ConstantFamily::kMassMatrix: p = detail::mass_matrix_problem(robot, id); break;
+    case ConstantFamily::kGravity: p = detail::gravity_problem(robot, id); break;
+    case ConstantFamily::kCoriolis: p = detail::coriolis_problem(robot); break;
+    case ConstantFamily::kEquilibrium: p = detail::equilibrium_problem(robot); break;
+    case ConstantFamily::kSuspension: return detail::suspension_problem(robot, id, ball_radius);
   }
-  return detail::suspension_problem(robot, name, ball_radius);  // throws for unknown names
+  // The suspension's functions do not depend on the payload; the arm's do.
+  if (robot.payload && !robot.payload->is_point()) detail::witness_at_admissible_payloads(p, robot);
+  return p;
 }
 
 namespace detail {
@@ -77,11 +73,9 @@ bnb::Options engine_options(const ConstantsOptions& o, const std::string& label)
   return e;
 }
 
-CertifiedConstant from_result(const std::string& name, Sense sense, const bnb::Result& r,
-                              const std::vector<std::string>& coordinates) {
+CertifiedConstant from_result(ConstantId id, const bnb::Result& r, const std::vector<std::string>& coordinates) {
   CertifiedConstant c;
-  c.name = name;
-  c.sense = sense;
+  c.id = id;
   c.lower = r.lower;
   c.upper = r.upper;
   for (std::size_t i = 0; i < coordinates.size() && i < r.witness.size(); ++i)
@@ -96,45 +90,64 @@ CertifiedConstant from_result(const std::string& name, Sense sense, const bnb::R
   return c;
 }
 
-ConstantProblem problem_over(const RobotModel& robot, const std::string& name, Sense sense, bool passive_only) {
+ConstantProblem problem_over(const RobotModel& robot, ConstantId id) {
+  const bool passive_only = info_of(id).domain != ConstantDomain::kFull;
   ConstantProblem p;
-  p.name = name;
-  p.sense = sense;
+  p.id = id;
   p.domain = passive_only ? passive_domain(robot) : full_domain(robot);
   p.coordinates = coordinate_names(robot, passive_only);
   return p;
 }
 
 CertifiedConstant solve(const ConstantProblem& p, const ConstantsOptions& options) {
-  const auto engine = engine_options(options, p.name);
-  bnb::Result r = p.sense == Sense::kSupremum ? bnb::maximize(*p.objective, p.domain, engine)
+  const auto engine = engine_options(options, to_string(p.id));
+  bnb::Result r = p.sense() == Sense::kSupremum ? bnb::maximize(*p.objective, p.domain, engine)
                                               : bnb::minimize(*p.objective, p.domain, engine);
   if (p.to_constant) {
     RoundingScope rounding;
     r.lower = p.to_constant(r.lower).lower();
     r.upper = p.to_constant(r.upper).upper();
   }
-  return from_result(p.name, p.sense, r, p.coordinates);
+  CertifiedConstant c = from_result(p.id, r, p.coordinates);
+  c.note = p.note;
+  return c;
 }
 
 }  // namespace detail
 
-const std::vector<std::string>& constant_names() {
-  static const std::vector<std::string> names{
-      "lambda_max_H", "lambda_min_H", "max_norm_g", "k_g", "k_C", "k_K", "k_B", "k_x",
-      "min_lambda_min_K_s", "min_lambda_min_B_s", "max_lambda_max_K_s", "max_lambda_max_B_s", "max_skew_K_s",
-      "max_skew_B_s", "k_K_paper", "k_B_paper"};
-  return names;
+CertifiedConstant certify_constant(const RobotModel& robot, ConstantId id, const ConstantsOptions& options,
+                                   double ball_radius) {
+  CertifiedConstant c = detail::solve(constant_problem(robot, id, ball_radius), options);
+  if (id == ConstantId::kKx && equilibria_may_reach_passive_boundary(robot, c.cover)) {
+    c.valid = false;
+    c.note += "; NOT PROVEN: equilibria may reach the boundary of the passive domain (and beyond "
+              "it, where D says nothing): widen the passive ranges";
+  }
+  return c;
+}
+
+CertifiedConstant certify_ball_minimum(const RobotModel& robot, ConstantId id, const Interval& k_x,
+                                       const ConstantsOptions& options) {
+  CertifiedConstant proof = certify_constant(robot, id, options, k_x.upper());
+  // No proven equilibrium (k_x.lower = -inf): the exact k_x may be 0, and so the ball {0}.
+  const double witness_radius = std::fmax(k_x.lower(), 0.0) * (1 - 1e-9);
+  const CertifiedConstant attained = certify_constant(robot, id, options, witness_radius);
+  // The attained side is the witness value in the small ball only: the proof's own witness lies
+  // in the ball of k_x.upper, possibly outside the exact ball, where lambda_min can be smaller
+  // than the exact infimum (taking the smaller of the two made `upper` fall below it).
+  proof.upper = attained.upper;
+  proof.witness = attained.witness;
+  proof.note = "proven over ||x_p|| <= " + std::to_string(k_x.upper()) + " (k_x upper); witness within ||x_p|| <= " +
+               std::to_string(std::fmax(k_x.lower(), 0.0)) + " (k_x lower)";
+  return proof;
 }
 
 ConstantsReport compute_constants(const RobotModel& robot, const ConstantsOptions& options,
-                                  const std::vector<std::string>& names, const std::vector<CertifiedConstant>& proven) {
+                                  const std::vector<ConstantId>& ids, const std::vector<CertifiedConstant>& proven) {
   ConstantsReport report;
   report.model = robot.name;
   for (const auto& c : robot.coordinates) report.domain.emplace_back(c.name, c.range);
-  const auto wanted = [&names](const std::string& name) {
-    return names.empty() || std::find(names.begin(), names.end(), name) != names.end();
-  };
+  const auto wanted = [&ids](ConstantId id) { return ids.empty() || std::find(ids.begin(), ids.end(), id) != ids.end(); };
   auto& out = report.constants;
   // A proven bound that left the doubles bounds nothing a condition can use and is no result to
   // print: the model's numbers (a mass of 1e308) overflow the dynamics.
@@ -143,47 +156,34 @@ ConstantsReport compute_constants(const RobotModel& robot, const ConstantsOption
       throw InputError({robot.model_file.string()},
                        fmt::format("the proven bound of {} is {}: the model's numbers (masses, inertias, lengths, gravity, "
                                    "suspension) overflow double arithmetic; check their units",
-                                   c.name, c.conservative()));
+                                   c.name(), c.conservative()));
     out.push_back(std::move(c));
   };
-  const auto proven_one = [&proven](const std::string& name) {
-    const auto it = std::find_if(proven.begin(), proven.end(), [&](const CertifiedConstant& c) { return c.name == name; });
+  const auto proven_one = [&proven](ConstantId id) {
+    const auto it = std::find_if(proven.begin(), proven.end(), [&](const CertifiedConstant& c) { return c.id == id; });
     return it == proven.end() ? nullptr : &*it;
   };
-  // A wanted constant: the proven one if there is one, else the search's.
-  const auto constant = [&](const std::string& name, const auto& search) {
-    if (!wanted(name)) return;
-    if (const CertifiedConstant* c = proven_one(name)) add(*c);
-    else add(search());
-  };
-  constant("lambda_max_H", [&] { return lambda_max_H(robot, options); });
-  constant("lambda_min_H", [&] { return lambda_min_H(robot, options); });
-  constant("max_norm_g", [&] { return max_norm_g(robot, options); });
-  constant("k_g", [&] { return k_g(robot, options); });
-  constant("k_C", [&] { return k_C(robot, options); });
-  if (robot.n_passive > 0) {
-    constant("k_K", [&] { return k_K(robot, options); });
-    constant("k_B", [&] { return k_B(robot, options); });
-    const bool ball_minima = wanted("min_lambda_min_K_s") || wanted("min_lambda_min_B_s");
-    if (wanted("k_x") || ball_minima) {
-      const CertifiedConstant* proven_k_x = proven_one("k_x");
-      add(proven_k_x ? *proven_k_x : k_x(robot, options));
-      const Interval k_x_enclosure(out.back().lower, out.back().upper);
+  const bool ball_minima = wanted(ConstantId::kMinLambdaMinKs) || wanted(ConstantId::kMinLambdaMinBs);
+  const CertifiedConstant* proven_k_x = proven_one(ConstantId::kKx);
+  std::optional<Interval> k_x_enclosure;
+  for (const ConstantInfo& info : constant_table()) {
+    const ConstantId id = info.id;
+    const bool of_the_suspension = info.family == ConstantFamily::kSuspension || info.family == ConstantFamily::kEquilibrium;
+    if (robot.n_passive == 0 && of_the_suspension) continue;
+    if (id == ConstantId::kKx) {
+      if (!wanted(id) && !ball_minima) continue;
+      add(proven_k_x ? *proven_k_x : certify_constant(robot, id, options));
+      k_x_enclosure = Interval(out.back().lower, out.back().upper);
+    } else if (info.domain == ConstantDomain::kKxBall) {
       // Over the ball of this k_x: a proven minimum only with the k_x it was proven over.
-      const auto ball_minimum = [&](const std::string& name, const auto& search) {
-        if (!wanted(name)) return;
-        const CertifiedConstant* c = proven_k_x ? proven_one(name) : nullptr;
-        add(c ? *c : search());
-      };
-      ball_minimum("min_lambda_min_K_s", [&] { return min_lambda_min_K_s(robot, k_x_enclosure, options); });
-      ball_minimum("min_lambda_min_B_s", [&] { return min_lambda_min_B_s(robot, k_x_enclosure, options); });
+      if (!wanted(id)) continue;
+      const CertifiedConstant* c = proven_k_x ? proven_one(id) : nullptr;
+      add(c ? *c : certify_ball_minimum(robot, id, *k_x_enclosure, options));
+    } else if (wanted(id)) {
+      // The proven one if there is one, else the search's.
+      const CertifiedConstant* c = proven_one(id);
+      add(c ? *c : certify_constant(robot, id, options));
     }
-    constant("max_lambda_max_K_s", [&] { return max_lambda_max_K_s(robot, options); });
-    constant("max_lambda_max_B_s", [&] { return max_lambda_max_B_s(robot, options); });
-    for (const char* skew : {"max_skew_K_s", "max_skew_B_s"})
-      constant(skew, [&] { return max_skew(robot, skew, options); });
-    for (const char* paper : {"k_K_paper", "k_B_paper"})
-      constant(paper, [&] { return paper_slope_constant(robot, paper, options); });
   }
   return report;
 }

@@ -8,7 +8,8 @@ namespace {
 // k (42) from the reported enclosures, rounded outward: from the attained values (a lower bound,
 // every term being non-negative) to the proven bounds. Only when all three were computed.
 std::optional<nlohmann::json> derived_k(const ConstantsReport& report) {
-  const CertifiedConstant *k_g = report.find("k_g"), *k_K = report.find("k_K"), *k_x = report.find("k_x");
+  const CertifiedConstant *k_g = report.find(ConstantId::kKg), *k_K = report.find(ConstantId::kKK),
+                          *k_x = report.find(ConstantId::kKx);
   if (!k_g || !k_K || !k_x) return std::nullopt;
   RoundingScope rounding;
   const auto side = [&](double CertifiedConstant::*end) {
@@ -29,10 +30,10 @@ nlohmann::json constants_to_json(const ConstantsReport& report) {
   j["model"] = report.model;
   for (const auto& [name, range] : report.domain) j["domain"][name] = interval_json(range);
   for (const auto& c : report.constants) {
-    nlohmann::json& e = j["constants"][c.name];
+    nlohmann::json& e = j["constants"][c.name()];
     e["lower"] = c.lower;
     e["upper"] = c.upper;
-    e["sense"] = c.sense == Sense::kSupremum ? "supremum" : "infimum";
+    e["sense"] = c.sense() == Sense::kSupremum ? "supremum" : "infimum";
     e["witness"] = nlohmann::json::object();
     for (const auto& [coordinate, v] : c.witness) e["witness"][coordinate] = v;
     e["status"] = c.valid ? bnb::to_string(c.status) : "not_proven";

@@ -103,15 +103,10 @@ class CoriolisObjective : public bnb::Objective {
 }  // namespace
 
 ConstantProblem detail::coriolis_problem(const RobotModel& robot) {
-  ConstantProblem p = problem_over(robot, "k_C", Sense::kSupremum, false);
+  ConstantProblem p = problem_over(robot, ConstantId::kKC);
   p.objective = std::make_unique<CoriolisObjective>(robot);
+  p.note = "upper: sqrt(sum_i rho(Gamma_i)^2) per box; lower: ||Gamma(x)[v,v]|| at the witness";
   return p;
-}
-
-CertifiedConstant k_C(const RobotModel& robot, const ConstantsOptions& options) {
-  CertifiedConstant c = detail::solve(constant_problem(robot, "k_C"), options);
-  c.note = "upper: sqrt(sum_i rho(Gamma_i)^2) per box; lower: ||Gamma(x)[v,v]|| at the witness";
-  return c;
 }
 
 }  // namespace fbv

@@ -227,8 +227,10 @@ class EquilibriumNormObjective : public bnb::Objective {
 }  // namespace
 
 ConstantProblem detail::equilibrium_problem(const RobotModel& robot) {
-  ConstantProblem p = problem_over(robot, "k_x", Sense::kSupremum, false);
+  ConstantProblem p = problem_over(robot, ConstantId::kKx);
   p.objective = std::make_unique<EquilibriumNormObjective>(robot);
+  p.note = "max ||x_p|| over equilibria in D (exclusion of boxes where g_p,eff + K_s x_p != 0); "
+           "lower: a Krawczyk-proven equilibrium";
   return p;
 }
 
@@ -250,18 +252,6 @@ bool equilibria_may_reach_passive_boundary(const RobotModel& robot, const bnb::C
     reaches = narrowed && touches(*narrowed);
   });
   return reaches;
-}
-
-CertifiedConstant k_x(const RobotModel& robot, const ConstantsOptions& options) {
-  CertifiedConstant c = detail::solve(constant_problem(robot, "k_x"), options);
-  c.note = "max ||x_p|| over equilibria in D (exclusion of boxes where g_p,eff + K_s x_p != 0); "
-           "lower: a Krawczyk-proven equilibrium";
-  if (equilibria_may_reach_passive_boundary(robot, c.cover)) {
-    c.valid = false;
-    c.note += "; NOT PROVEN: equilibria may reach the boundary of the passive domain (and beyond "
-              "it, where D says nothing): widen the passive ranges";
-  }
-  return c;
 }
 
 }  // namespace fbv

@@ -45,27 +45,16 @@ std::unique_ptr<bnb::Objective> gravity_jacobian_norm(const RobotModel& robot) {
 
 }  // namespace
 
-ConstantProblem detail::gravity_problem(const RobotModel& robot, const std::string& name) {
-  ConstantProblem p = problem_over(robot, name, Sense::kSupremum, false);
-  if (name == "max_norm_g") {
+ConstantProblem detail::gravity_problem(const RobotModel& robot, ConstantId id) {
+  ConstantProblem p = problem_over(robot, id);
+  if (id == ConstantId::kMaxNormG) {
     p.objective = squared_norm_of_g(robot);
     p.to_constant = [](double v) { return sqrt(Interval(std::fmax(v, 0.0))); };
-  } else if (name == "k_g") {
-    p.objective = gravity_jacobian_norm(robot);
+    p.note = "searched on ||g_eff||^2; bounds are square roots of its enclosure (cover bounds are of the square)";
   } else {
-    throw std::invalid_argument("not a gravity constant: " + name);
+    p.objective = gravity_jacobian_norm(robot);
   }
   return p;
-}
-
-CertifiedConstant max_norm_g(const RobotModel& robot, const ConstantsOptions& options) {
-  CertifiedConstant c = detail::solve(constant_problem(robot, "max_norm_g"), options);
-  c.note = "searched on ||g_eff||^2; bounds are square roots of its enclosure (cover bounds are of the square)";
-  return c;
-}
-
-CertifiedConstant k_g(const RobotModel& robot, const ConstantsOptions& options) {
-  return detail::solve(constant_problem(robot, "k_g"), options);
 }
 
 }  // namespace fbv

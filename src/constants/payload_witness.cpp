@@ -10,12 +10,13 @@ namespace {
 
 class AdmissiblePayloadWitness : public bnb::Objective {
  public:
-  AdmissiblePayloadWitness(std::unique_ptr<bnb::Objective> over_all, const RobotModel& robot, const std::string& name,
-                           Sense sense)
-      : over_all_(std::move(over_all)), candidates_(payload_candidates(*robot.payload)), supremum_(sense == Sense::kSupremum) {
+  AdmissiblePayloadWitness(std::unique_ptr<bnb::Objective> over_all, const RobotModel& robot, ConstantId id)
+      : over_all_(std::move(over_all)),
+        candidates_(payload_candidates(*robot.payload)),
+        supremum_(info_of(id).sense == Sense::kSupremum) {
     for (const PayloadPoint& c : candidates_) {
       robots_.push_back(std::make_unique<RobotModel>(at_payload(robot, c)));
-      at_candidate_.push_back(constant_problem(*robots_.back(), name).objective);
+      at_candidate_.push_back(constant_problem(*robots_.back(), id).objective);
     }
   }
 
@@ -48,7 +49,7 @@ class AdmissiblePayloadWitness : public bnb::Objective {
 }  // namespace
 
 void detail::witness_at_admissible_payloads(ConstantProblem& problem, const RobotModel& robot) {
-  problem.objective = std::make_unique<AdmissiblePayloadWitness>(std::move(problem.objective), robot, problem.name, problem.sense);
+  problem.objective = std::make_unique<AdmissiblePayloadWitness>(std::move(problem.objective), robot, problem.id);
 }
 
 }  // namespace fbv

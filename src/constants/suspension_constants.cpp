@@ -141,96 +141,46 @@ BoxConstraint outside_ball(double radius) {
 
 }  // namespace
 
-ConstantProblem detail::suspension_problem(const RobotModel& robot, const std::string& name, double ball_radius) {
-  const bool infimum = name == "min_lambda_min_K_s" || name == "min_lambda_min_B_s";
-  ConstantProblem p = problem_over(robot, name, infimum ? Sense::kInfimum : Sense::kSupremum, true);
-  if (name == "k_K" || name == "k_B") {
-    const bool stiffness = name == "k_K";
-    p.objective = derivative_norm_objective(robot, stiffness ? Matrix::kStiffness : Matrix::kDamping, !stiffness);
-    for (const Interval& a : half_sphere_angles(robot.n_passive)) p.domain.push_back(a);
-    for (int i = 1; i < robot.n_passive; ++i) p.coordinates.push_back("direction_angle_" + std::to_string(i));
-  } else if (name == "k_K_paper" || name == "k_B_paper") {
-    p.objective = largest_partial_objective(robot, name == "k_K_paper" ? Matrix::kStiffness : Matrix::kDamping);
-    const Interval np(static_cast<double>(robot.n_passive));
-    p.to_constant = [np](double v) { return Interval(v) * np; };
-  } else if (name == "max_lambda_max_K_s" || name == "max_lambda_max_B_s") {
-    p.objective = eigenvalue_objective(robot, name == "max_lambda_max_K_s" ? Matrix::kStiffness : Matrix::kDamping,
-                                       EigenQuantity::kLargest);
-  } else if (name == "max_skew_K_s" || name == "max_skew_B_s") {
-    p.objective = skew_norm_objective(robot, name == "max_skew_K_s" ? Matrix::kStiffness : Matrix::kDamping);
-    p.to_constant = [](double v) { return sqrt(Interval(std::fmax(v, 0.0))); };
-  } else if (infimum) {
-    p.objective = eigenvalue_objective(robot, name == "min_lambda_min_K_s" ? Matrix::kStiffness : Matrix::kDamping,
-                                       EigenQuantity::kSmallest, outside_ball(ball_radius));
-  } else {
-    throw std::invalid_argument("unknown constant: " + name);
+ConstantProblem detail::suspension_problem(const RobotModel& robot, ConstantId id, double ball_radius) {
+  using enum ConstantId;
+  ConstantProblem p = problem_over(robot, id);
+  const auto matrix_of = [id](ConstantId stiffness) { return id == stiffness ? Matrix::kStiffness : Matrix::kDamping; };
+  switch (id) {
+    case kKK:
+    case kKB:
+      p.objective = derivative_norm_objective(robot, matrix_of(kKK), id == kKB);
+      for (const Interval& a : half_sphere_angles(robot.n_passive)) p.domain.push_back(a);
+      for (int i = 1; i < robot.n_passive; ++i) p.coordinates.push_back("direction_angle_" + std::to_string(i));
+      p.note = id == kKK ? "sup over P and unit v of ||sum_k v_k dK_s/dx_k||_2 (full matrix), bounds (35)"
+                         : "sup over P and unit v of ||sym(sum_k v_k dB_s/dx_k)||_2, bounds (38)";
+      break;
+    case kKKPaper:
+    case kKBPaper: {
+      p.objective = largest_partial_objective(robot, matrix_of(kKKPaper));
+      const Interval np(static_cast<double>(robot.n_passive));
+      p.to_constant = [np](double v) { return Interval(v) * np; };
+      p.note = "the paper's (27)-(28), n_p x max |dM_ij/dx_k|: for comparison only, NOT a bound of (35), (38) "
+               "(erratum 9); cover bounds are of the max before the n_p factor";
+      break;
+    }
+    case kMaxLambdaMaxKs:
+    case kMaxLambdaMaxBs:
+      p.objective = eigenvalue_objective(robot, matrix_of(kMaxLambdaMaxKs), EigenQuantity::kLargest);
+      break;
+    case kMaxSkewKs:
+    case kMaxSkewBs:
+      p.objective = skew_norm_objective(robot, matrix_of(kMaxSkewKs));
+      p.to_constant = [](double v) { return sqrt(Interval(std::fmax(v, 0.0))); };
+      p.note = "max ||(M - M^T)/2||_F / sqrt(2) >= its spectral norm; searched on the square (cover bounds are of the square)";
+      break;
+    case kMinLambdaMinKs:
+    case kMinLambdaMinBs:
+      p.objective = eigenvalue_objective(robot, matrix_of(kMinLambdaMinKs), EigenQuantity::kSmallest, outside_ball(ball_radius));
+      break;
+    default:
+      throw std::invalid_argument(std::string("not a suspension constant: ") + to_string(id));
   }
   return p;
-}
-
-namespace {
-
-CertifiedConstant derivative_norm(const RobotModel& robot, const std::string& name, const ConstantsOptions& options) {
-  CertifiedConstant c = detail::solve(constant_problem(robot, name), options);
-  c.note = name == "k_K" ? "sup over P and unit v of ||sum_k v_k dK_s/dx_k||_2 (full matrix), bounds (35)"
-                         : "sup over P and unit v of ||sym(sum_k v_k dB_s/dx_k)||_2, bounds (38)";
-  return c;
-}
-
-}  // namespace
-
-CertifiedConstant k_K(const RobotModel& robot, const ConstantsOptions& options) {
-  return derivative_norm(robot, "k_K", options);
-}
-CertifiedConstant k_B(const RobotModel& robot, const ConstantsOptions& options) {
-  return derivative_norm(robot, "k_B", options);
-}
-CertifiedConstant paper_slope_constant(const RobotModel& robot, const std::string& name, const ConstantsOptions& options) {
-  CertifiedConstant c = detail::solve(constant_problem(robot, name), options);
-  c.note = "the paper's (27)-(28), n_p x max |dM_ij/dx_k|: for comparison only, NOT a bound of (35), (38) "
-           "(erratum 9); cover bounds are of the max before the n_p factor";
-  return c;
-}
-CertifiedConstant max_lambda_max_K_s(const RobotModel& robot, const ConstantsOptions& options) {
-  return detail::solve(constant_problem(robot, "max_lambda_max_K_s"), options);
-}
-CertifiedConstant max_lambda_max_B_s(const RobotModel& robot, const ConstantsOptions& options) {
-  return detail::solve(constant_problem(robot, "max_lambda_max_B_s"), options);
-}
-CertifiedConstant max_skew(const RobotModel& robot, const std::string& name, const ConstantsOptions& options) {
-  CertifiedConstant c = detail::solve(constant_problem(robot, name), options);
-  c.note = "max ||(M - M^T)/2||_F / sqrt(2) >= its spectral norm; searched on the square (cover bounds are of the square)";
-  return c;
-}
-
-namespace {
-
-// The proof uses the ball of the proven k_x (the largest the exact k_x can be); the witness is
-// searched in the ball of k_x's attained lower bound (the smallest it can be), so that the
-// witness value bounds the exact infimum from above whatever k_x exactly is.
-CertifiedConstant min_over_equilibrium_ball(const RobotModel& robot, const std::string& name, const Interval& k_x,
-                                            const ConstantsOptions& options) {
-  CertifiedConstant proof = detail::solve(constant_problem(robot, name, k_x.upper()), options);
-  // No proven equilibrium (k_x.lower = -inf): the exact k_x may be 0, and so the ball {0}.
-  const double witness_radius = std::fmax(k_x.lower(), 0.0) * (1 - 1e-9);
-  const CertifiedConstant attained = detail::solve(constant_problem(robot, name, witness_radius), options);
-  // The attained side is the witness value in the small ball only: the proof's own witness lies
-  // in the ball of k_x.upper, possibly outside the exact ball, where lambda_min can be smaller
-  // than the exact infimum (taking the smaller of the two made `upper` fall below it).
-  proof.upper = attained.upper;
-  proof.witness = attained.witness;
-  proof.note = "proven over ||x_p|| <= " + std::to_string(k_x.upper()) + " (k_x upper); witness within ||x_p|| <= " +
-               std::to_string(std::fmax(k_x.lower(), 0.0)) + " (k_x lower)";
-  return proof;
-}
-
-}  // namespace
-
-CertifiedConstant min_lambda_min_K_s(const RobotModel& robot, const Interval& k_x, const ConstantsOptions& options) {
-  return min_over_equilibrium_ball(robot, "min_lambda_min_K_s", k_x, options);
-}
-CertifiedConstant min_lambda_min_B_s(const RobotModel& robot, const Interval& k_x, const ConstantsOptions& options) {
-  return min_over_equilibrium_ball(robot, "min_lambda_min_B_s", k_x, options);
 }
 
 }  // namespace fbv

@@ -492,22 +492,23 @@ RegionConstants region_constants(const RobotModel& robot, const Gains& gains, co
   RegionConstants c;
   {
     RoundingScope rounding;
-    auto up = [&](const char* name) { return report.get(name).upper; };
+    using enum ConstantId;
+    auto up = [&](ConstantId id) { return report.get(id).upper; };
     c.alpha = alpha;
-    c.lambda_max_H = up("lambda_max_H");
-    c.lambda_min_H = report.get("lambda_min_H").lower;
-    c.max_norm_g = up("max_norm_g");
-    c.k_g = up("k_g");
-    c.k_C = up("k_C");
-    c.k_K = up("k_K");
-    c.k_B = up("k_B");
-    c.k_x = std::fmax(up("k_x"), 0.0);
-    c.skew_K = up("max_skew_K_s");
-    c.skew_B = up("max_skew_B_s");
+    c.lambda_max_H = up(kLambdaMaxH);
+    c.lambda_min_H = report.get(kLambdaMinH).lower;
+    c.max_norm_g = up(kMaxNormG);
+    c.k_g = up(kKg);
+    c.k_C = up(kKC);
+    c.k_K = up(kKK);
+    c.k_B = up(kKB);
+    c.k_x = std::fmax(up(kKx), 0.0);
+    c.skew_K = up(kMaxSkewKs);
+    c.skew_B = up(kMaxSkewBs);
     const Interval kpi = eigen_range(gains.K_P - gains.K_I / alpha), kd = eigen_range(gains.K_D),
                    ki = eigen_range(gains.K_I);
-    c.lambda_max_K = std::fmax(up("max_lambda_max_K_s"), kpi.upper());
-    c.lambda_max_B = std::fmax(up("max_lambda_max_B_s"), kd.upper());
+    c.lambda_max_K = std::fmax(up(kMaxLambdaMaxKs), kpi.upper());
+    c.lambda_max_B = std::fmax(up(kMaxLambdaMaxBs), kd.upper());
     c.lambda_min_KPI = kpi.lower();
     c.lambda_min_KD = kd.lower();
     c.lambda_min_KI = ki.lower();
@@ -515,18 +516,19 @@ RegionConstants region_constants(const RobotModel& robot, const Gains& gains, co
     const auto& gv = robot.rigid.gravity;
     const Interval g = sqrt(sqr(gv[0]) + sqr(gv[1]) + sqr(gv[2]));
     c.m_tot_g = (robot.total_mass * g).upper();
-    c.passive_reach = passive_reach(robot, report.get("k_x"));
+    c.passive_reach = passive_reach(robot, report.get(kKx));
     for (int i = robot.n_passive; i < robot.nq(); ++i) {
       const Coordinate& co = robot.coordinates[i];
       if (!periodic(co)) c.active_reach = std::fmin(c.active_reach, ((co.range.upper() - Interval(co.range.lower())) / Interval(2.0)).lower());
     }
   }
   // Floors: the constants' own ball ||x_p|| <= k_x, then balls reaching the passive domain's edge.
-  c.floors.push_back({c.k_x, report.get("min_lambda_min_K_s").lower, report.get("min_lambda_min_B_s").lower});
+  using enum ConstantId;
+  c.floors.push_back({c.k_x, report.get(kMinLambdaMinKs).lower, report.get(kMinLambdaMinBs).lower});
   for (int j = 1; j <= floor_count; ++j) {
     const double radius = next_up(next_up(c.k_x + (j == floor_count ? c.passive_reach : c.passive_reach * j / floor_count)));
-    const double K = detail::solve(constant_problem(robot, "min_lambda_min_K_s", radius), constants_options).lower;
-    const double B = detail::solve(constant_problem(robot, "min_lambda_min_B_s", radius), constants_options).lower;
+    const double K = certify_constant(robot, kMinLambdaMinKs, constants_options, radius).lower;
+    const double B = certify_constant(robot, kMinLambdaMinBs, constants_options, radius).lower;
     c.floors.push_back({radius, std::fmin(K, c.floors.back().K_s), std::fmin(B, c.floors.back().B_s)});
   }
   return c;

@@ -64,27 +64,27 @@ TEST(CertifyGains, RefinesOnlyWhatAnInconclusiveVerdictHangsOn) {
   const GainsVerdict refined = certify_gains(robot, gains, tiny, {}, 600);
   EXPECT_EQ(refined.verdict, Verdict::kCertified);
   ASSERT_FALSE(refined.refinements.empty());
-  std::vector<std::string> ever_refined;
+  std::vector<ConstantId> ever_refined;
   for (const auto& round : refined.refinements)
-    for (const auto& name : round) {
+    for (const ConstantId id : round) {
       const auto& used = constants_the_conditions_use();
-      EXPECT_NE(std::find(used.begin(), used.end(), name), used.end()) << name;
-      ever_refined.push_back(name);
+      EXPECT_NE(std::find(used.begin(), used.end(), id), used.end()) << to_string(id);
+      ever_refined.push_back(id);
     }
   // The first round refines what the first verdict's undecided conditions use and nothing else.
   const auto& round = refined.refinements.front();
-  const bool refines_k_x = std::count(round.begin(), round.end(), "k_x") > 0;
-  for (const auto& name : round) {
-    bool used_by_an_undecided_one = refines_k_x && name.starts_with("min_lambda_min_");  // over k_x's ball
+  const bool refines_k_x = std::count(round.begin(), round.end(), ConstantId::kKx) > 0;
+  for (const ConstantId id : round) {
+    bool used_by_an_undecided_one = refines_k_x && info_of(id).domain == ConstantDomain::kKxBall;
     for (const auto& c : first.conditions)
       if (c.decides && c.truth == Truth::kUndecided)
-        used_by_an_undecided_one = used_by_an_undecided_one || std::count(c.uses.begin(), c.uses.end(), name) > 0;
-    EXPECT_TRUE(used_by_an_undecided_one) << name;
+        used_by_an_undecided_one = used_by_an_undecided_one || std::count(c.uses.begin(), c.uses.end(), id) > 0;
+    EXPECT_TRUE(used_by_an_undecided_one) << to_string(id);
   }
   for (const auto& c : first.report.constants)
-    if (std::find(ever_refined.begin(), ever_refined.end(), c.name) == ever_refined.end()) {
-      EXPECT_EQ(refined.report.get(c.name).lower, c.lower) << c.name;
-      EXPECT_EQ(refined.report.get(c.name).upper, c.upper) << c.name;
+    if (std::find(ever_refined.begin(), ever_refined.end(), c.id) == ever_refined.end()) {
+      EXPECT_EQ(refined.report.get(c.id).lower, c.lower) << c.name();
+      EXPECT_EQ(refined.report.get(c.id).upper, c.upper) << c.name();
     }
 }
 

@@ -66,7 +66,7 @@ TEST_F(PayloadCertificate, Replays) {
 // lambda_max_H is attained at the recorded payload: the double model there, at the witness
 // state, is at least the claimed lower side (up to its rounding).
 TEST_F(PayloadCertificate, WitnessIsAttainedAtTheRecordedPayload) {
-  const CertifiedConstant& c = report_.get("lambda_max_H");
+  const CertifiedConstant& c = report_.get(ConstantId::kLambdaMaxH);
   const auto index = recorded_candidate(c.witness);
   ASSERT_TRUE(index);
   const auto candidates = payload_candidates(*robot_.payload);

@@ -22,7 +22,7 @@ using Json = nlohmann::ordered_json;
 
 std::vector<std::string> names_of(const std::vector<CertifiedConstant>& constants) {
   std::vector<std::string> names;
-  for (const auto& c : constants) names.push_back(c.name);
+  for (const auto& c : constants) names.push_back(c.name());
   return names;
 }
 
@@ -66,12 +66,12 @@ TEST_F(Reuse, ACertificateOfTheSameModelGivesBackEveryConstantItProves) {
   ASSERT_EQ(searched_->verdict, Verdict::kCertified);  // so that every constant is proven (k_x too)
   const ReusedConstants r = reuse_certified_constants(dir_ / "c.json", *robot_);
   EXPECT_EQ(names_of(r.constants).size(), constants_the_conditions_use().size());
-  EXPECT_EQ(r.constants.front().name, "k_x");  // the minima over its ball come after it
+  EXPECT_EQ(r.constants.front().id, ConstantId::kKx);  // the minima over its ball come after it
   for (const auto& c : r.constants) {
-    const CertifiedConstant& s = searched_->report.get(c.name);
-    EXPECT_EQ(c.lower, s.lower) << c.name;
-    EXPECT_EQ(c.upper, s.upper) << c.name;
-    EXPECT_EQ(c.cover.splits, s.cover.splits) << c.name;
+    const CertifiedConstant& s = searched_->report.get(c.id);
+    EXPECT_EQ(c.lower, s.lower) << c.name();
+    EXPECT_EQ(c.upper, s.upper) << c.name();
+    EXPECT_EQ(c.cover.splits, s.cover.splits) << c.name();
   }
   ASSERT_EQ(r.notes.size(), 1u);
   EXPECT_NE(r.notes[0].find("reused"), std::string::npos) << r.notes[0];
@@ -96,7 +96,7 @@ TEST_F(Reuse, AClaimTheReplayContradictsIsNotReused) {
   for (auto& c : cert["constants"])
     if (c["name"] == "k_g") {
       char lowered[40];
-      const CertifiedConstant& k_g = searched_->report.get("k_g");
+      const CertifiedConstant& k_g = searched_->report.get(ConstantId::kKg);
       std::snprintf(lowered, sizeof lowered, "%a", 0.5 * (k_g.lower + k_g.upper));
       c["enclosure"][1] = lowered;
     }

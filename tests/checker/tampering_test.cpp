@@ -452,6 +452,8 @@ std::vector<Forgery> forgeries() {
       {"unknown field in a constant", Honest::kNotCertified, [](Json& c) { constant(c, "k_g")["status"] = "gap_reached"; },
        "unknown field `status`", true},
       {"format version", Honest::kNotCertified, [](Json& c) { c["format_version"] = 2; }, "format_version", true},
+      {"constant of no known name", Honest::kNotCertified, [](Json& c) { constant(c, "k_g")["name"] = "k_q"; },
+       "`k_q` is not a constant fbverify certifies", true},
       {"split letter beyond the cover's dimension", Honest::kNotCertified,
        [](Json& c) { constant(c, "max_skew_K_s")["cover"]["splits"] = "z.."; }, "is neither '.'", true},
   };

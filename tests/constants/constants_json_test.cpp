@@ -9,9 +9,9 @@
 namespace fbv {
 namespace {
 
-CertifiedConstant constant(const std::string& name, double lower, double upper, bool valid = true) {
+CertifiedConstant constant(ConstantId id, double lower, double upper, bool valid = true) {
   CertifiedConstant c;
-  c.name = name;
+  c.id = id;
   c.lower = lower;
   c.upper = upper;
   c.valid = valid;
@@ -22,7 +22,7 @@ CertifiedConstant constant(const std::string& name, double lower, double upper, 
 // above the exact sum of these doubles, 13.1 + 0.1 * 0.9 below it (checked with exact fractions).
 ConstantsReport report(bool k_x_valid = true) {
   ConstantsReport r;
-  r.constants = {constant("k_g", 13.1, 13.1), constant("k_K", 0.1, 0.1), constant("k_x", 0.7, 0.9, k_x_valid)};
+  r.constants = {constant(ConstantId::kKg, 13.1, 13.1), constant(ConstantId::kKK, 0.1, 0.1), constant(ConstantId::kKx, 0.7, 0.9, k_x_valid)};
   return r;
 }
 

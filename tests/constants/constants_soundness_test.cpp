@@ -208,7 +208,7 @@ Extreme search(const Quantity& f, const Box& box, double sign, std::uint64_t see
 Eigen::VectorXd witness_of(const CertifiedConstant& c, const RobotModel& robot) {
   Eigen::VectorXd w(static_cast<Eigen::Index>(c.witness.size()));
   for (std::size_t i = 0; i < c.witness.size(); ++i) {
-    EXPECT_EQ(c.witness[i].first, robot.coordinates[i].name) << c.name << ": witness coordinate " << i;
+    EXPECT_EQ(c.witness[i].first, robot.coordinates[i].name) << c.name() << ": witness coordinate " << i;
     w[static_cast<Eigen::Index>(i)] = c.witness[i].second;
   }
   return w;
@@ -224,17 +224,17 @@ double relative(double a, double b) {
 // ----------------------------------------------------------------------------------------
 
 void report(const std::string& model, const CertifiedConstant& c, const Extreme& e, double at_witness) {
-  const bool sup = c.sense == Sense::kSupremum;
+  const bool sup = c.sense() == Sense::kSupremum;
   const double bound = sup ? c.upper : c.lower;
   const double shortfall = sup ? c.upper - e.value : e.value - c.lower;
   const double rel_shortfall = shortfall / std::max({std::fabs(bound), std::fabs(e.value), 1e-300});
   std::cout << fmt::format(
       "[ shortfall ] {:<20} {:<19} {} [{:.10g}, {:.10g}] {:<16} {:.1f} s; best sampled {:.10g} ({} samples) "
       "shortfall {:.3e} (rel {:.3e}); at witness {:.10g}\n",
-      model, c.name, sup ? "sup" : "inf", c.lower, c.upper, bnb::to_string(c.status), c.seconds, e.value, e.samples,
+      model, c.name(), sup ? "sup" : "inf", c.lower, c.upper, bnb::to_string(c.status), c.seconds, e.value, e.samples,
       shortfall, rel_shortfall, at_witness);
-  ::testing::Test::RecordProperty(model + "." + c.name + ".shortfall", fmt::format("{:.6e}", shortfall));
-  ::testing::Test::RecordProperty(model + "." + c.name + ".relative_shortfall", fmt::format("{:.6e}", rel_shortfall));
+  ::testing::Test::RecordProperty(model + "." + c.name() + ".shortfall", fmt::format("{:.6e}", shortfall));
+  ::testing::Test::RecordProperty(model + "." + c.name() + ".relative_shortfall", fmt::format("{:.6e}", rel_shortfall));
 }
 
 // `at_witness`: the quantity in double at c's witness; `witness_tolerance`: how far (relative)
@@ -244,28 +244,28 @@ void report(const std::string& model, const CertifiedConstant& c, const Extreme&
 void check(const std::string& model, const CertifiedConstant& c, const Extreme& e, double at_witness,
            double witness_tolerance = kWitnessTolerance, double scale = 0, std::size_t min_samples = kSamples) {
   report(model, c, e, at_witness);
-  ASSERT_TRUE(std::isfinite(e.value)) << c.name << ": no feasible sample";
-  EXPECT_GE(e.samples, min_samples) << c.name;
-  EXPECT_LE(c.lower, c.upper) << c.name;
-  EXPECT_TRUE(std::isfinite(c.lower) && std::isfinite(c.upper)) << c.name << " [" << c.lower << ", " << c.upper << "]";
+  ASSERT_TRUE(std::isfinite(e.value)) << c.name() << ": no feasible sample";
+  EXPECT_GE(e.samples, min_samples) << c.name();
+  EXPECT_LE(c.lower, c.upper) << c.name();
+  EXPECT_TRUE(std::isfinite(c.lower) && std::isfinite(c.upper)) << c.name() << " [" << c.lower << ", " << c.upper << "]";
   const auto tol = [scale](double a, double b) { return kDoubleTolerance * std::max({std::fabs(a), std::fabs(b), scale}); };
-  const double side = c.sense == Sense::kSupremum ? c.lower : c.upper;
+  const double side = c.sense() == Sense::kSupremum ? c.lower : c.upper;
   const double closeness = witness_tolerance * std::max(std::fabs(at_witness), std::fabs(side)) + tol(at_witness, side);
-  if (c.sense == Sense::kSupremum) {
+  if (c.sense() == Sense::kSupremum) {
     EXPECT_LE(e.value, c.upper + tol(e.value, c.upper))
-        << "SOUNDNESS: " << model << " " << c.name << " = " << e.value << " sampled above the certified upper bound "
+        << "SOUNDNESS: " << model << " " << c.name() << " = " << e.value << " sampled above the certified upper bound "
         << c.upper << " (by " << e.value - c.upper << ")";
     EXPECT_GE(at_witness, c.lower - tol(at_witness, c.lower))
-        << model << " " << c.name << ": the witness value is below the certified lower bound";
+        << model << " " << c.name() << ": the witness value is below the certified lower bound";
   } else {
     EXPECT_GE(e.value, c.lower - tol(e.value, c.lower))
-        << "SOUNDNESS: " << model << " " << c.name << " = " << e.value << " sampled below the certified lower bound "
+        << "SOUNDNESS: " << model << " " << c.name() << " = " << e.value << " sampled below the certified lower bound "
         << c.lower << " (by " << c.lower - e.value << ")";
     EXPECT_LE(at_witness, c.upper + tol(at_witness, c.upper))
-        << model << " " << c.name << ": the witness value is above the certified upper bound (the attained side)";
+        << model << " " << c.name() << ": the witness value is above the certified upper bound (the attained side)";
   }
   EXPECT_LE(std::fabs(at_witness - side), closeness)
-      << model << " " << c.name << ": witness value " << fmt::format("{:.17g}", at_witness) << " vs attained side "
+      << model << " " << c.name() << ": witness value " << fmt::format("{:.17g}", at_witness) << " vs attained side "
       << fmt::format("{:.17g}", side);
 }
 
@@ -595,23 +595,23 @@ double seconds_for(const Loaded& m, double planar_seconds, double rover_seconds)
 // A full-domain constant of a matrix or vector function: the common skeleton.
 void check_full_domain(const Loaded& m, const CertifiedConstant& c, const Quantity& f, std::uint64_t seed) {
   const Box d = domain_of(m.robot, false);
-  const double sign = c.sense == Sense::kSupremum ? 1.0 : -1.0;
+  const double sign = c.sense() == Sense::kSupremum ? 1.0 : -1.0;
   const Extreme e = search(f, d, sign, seed);
   const Eigen::VectorXd w = witness_of(c, m.robot);
-  ASSERT_EQ(w.size(), d.size()) << c.name;
-  EXPECT_TRUE(inside(d, w)) << c.name << ": witness outside the domain";
-  EXPECT_TRUE(c.valid) << c.name << ": " << c.note;
+  ASSERT_EQ(w.size(), d.size()) << c.name();
+  EXPECT_TRUE(inside(d, w)) << c.name() << ": witness outside the domain";
+  EXPECT_TRUE(c.valid) << c.name() << ": " << c.note;
   check(m.label, c, e, f(w));
 }
 
 TEST_P(ConstantsSoundness, MassMatrixEigenvalues) {
   const Loaded* m = &model(GetParam());
   const ConstantsOptions o = budget(seconds_for(*m, 2, 3));
-  const CertifiedConstant hi = lambda_max_H(m->robot, o);
+  const CertifiedConstant hi = certify_constant(m->robot, ConstantId::kLambdaMaxH, o);
   check_full_domain(*m, hi, [m](const Eigen::VectorXd& x) {
     return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(mass_matrix_at(*m, x), Eigen::EigenvaluesOnly).eigenvalues().maxCoeff();
   }, 11);
-  const CertifiedConstant lo = lambda_min_H(m->robot, o);
+  const CertifiedConstant lo = certify_constant(m->robot, ConstantId::kLambdaMinH, o);
   check_full_domain(*m, lo, [m](const Eigen::VectorXd& x) {
     return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(mass_matrix_at(*m, x), Eigen::EigenvaluesOnly).eigenvalues().minCoeff();
   }, 12);
@@ -619,7 +619,7 @@ TEST_P(ConstantsSoundness, MassMatrixEigenvalues) {
 
 TEST_P(ConstantsSoundness, GravityNorm) {
   const Loaded* m = &model(GetParam());
-  const CertifiedConstant c = max_norm_g(m->robot, budget(seconds_for(*m, 2, 3)));
+  const CertifiedConstant c = certify_constant(m->robot, ConstantId::kMaxNormG, budget(seconds_for(*m, 2, 3)));
   check_full_domain(*m, c, [m](const Eigen::VectorXd& x) {
     const VectorX<double> q = x;
     return effective_gravity<double>(m->robot, m->point, q).norm();
@@ -628,7 +628,7 @@ TEST_P(ConstantsSoundness, GravityNorm) {
 
 TEST_P(ConstantsSoundness, GravityJacobianNorm) {
   const Loaded* m = &model(GetParam());
-  const CertifiedConstant c = k_g(m->robot, budget(2));
+  const CertifiedConstant c = certify_constant(m->robot, ConstantId::kKg, budget(2));
   // The spectral norm of dg/dx as computed (no symmetrisation): its largest singular value.
   check_full_domain(*m, c, [m](const Eigen::VectorXd& x) {
     return Eigen::JacobiSVD<Eigen::MatrixXd>(gravity_jacobian_at(*m, x)).singularValues()[0];
@@ -638,7 +638,7 @@ TEST_P(ConstantsSoundness, GravityJacobianNorm) {
 TEST_P(ConstantsSoundness, Coriolis) {
   const Loaded* m = &model(GetParam());
   const int n = m->robot.nq();
-  const CertifiedConstant c = k_C(m->robot, budget(2));
+  const CertifiedConstant c = certify_constant(m->robot, ConstantId::kKC, budget(2));
   // Sampling: Gamma from the CRBA derivatives, a few power-iteration starts per point (and
   // the best direction so far), so that 1e5 points stay cheap.
   const std::vector<SmallVec> fixed_starts = random_unit_vectors(n, 3, 41);
@@ -690,15 +690,15 @@ void check_derivative_norm(const Loaded& m, bool stiffness, const CertifiedConst
   EXPECT_TRUE(inside(p, w));
   EXPECT_TRUE(c.valid) << c.note;
   const double along_witness = spectral_norm(along(suspension_slopes(m.robot, stiffness, w), direction_of(angles, np)));
-  EXPECT_GE(along_witness, c.lower * (1 - 1e-6)) << c.name << ": the witness direction does not attain the lower bound";
+  EXPECT_GE(along_witness, c.lower * (1 - 1e-6)) << c.name() << ": the witness direction does not attain the lower bound";
   check(m.label, c, e, f(w), kWitnessTolerance, 0, kNormSamples);
 }
 
 TEST_P(ConstantsSoundness, SuspensionDerivativeNorms) {
   const Loaded* m = &model(GetParam());
   const ConstantsOptions o = budget(2);
-  check_derivative_norm(*m, true, k_K(m->robot, o), 51);
-  check_derivative_norm(*m, false, k_B(m->robot, o), 52);
+  check_derivative_norm(*m, true, certify_constant(m->robot, ConstantId::kKK, o), 51);
+  check_derivative_norm(*m, false, certify_constant(m->robot, ConstantId::kKB, o), 52);
 }
 
 TEST_P(ConstantsSoundness, SuspensionLargestEigenvalues) {
@@ -706,7 +706,7 @@ TEST_P(ConstantsSoundness, SuspensionLargestEigenvalues) {
   const ConstantsOptions o = budget(2);
   const Box p = domain_of(m->robot, true);
   for (bool stiffness : {true, false}) {
-    const CertifiedConstant c = stiffness ? max_lambda_max_K_s(m->robot, o) : max_lambda_max_B_s(m->robot, o);
+    const CertifiedConstant c = stiffness ? certify_constant(m->robot, ConstantId::kMaxLambdaMaxKs, o) : certify_constant(m->robot, ConstantId::kMaxLambdaMaxBs, o);
     const Quantity f = [&](const Eigen::VectorXd& xp) {
       return eigenvalues_of_symmetric_part(suspension_at(m->robot, stiffness, xp)).maxCoeff();
     };
@@ -790,14 +790,14 @@ void check_k_x(const Loaded& m, const CertifiedConstant& c) {
 
 TEST_P(ConstantsSoundness, EquilibriumBound) {
   const Loaded* m = &model(GetParam());
-  check_k_x(*m, k_x(m->robot, budget(seconds_for(*m, 2, 3))));
+  check_k_x(*m, certify_constant(m->robot, ConstantId::kKx, budget(seconds_for(*m, 2, 3))));
 }
 
 // min over ||x_p|| <= k_x of lambda_min of the symmetric parts: sampled in the ball of radius
 // k_x.lower (inside the exact ball whatever k_x exactly is).
 void check_ball_minima(const Loaded& m) {
   const ConstantsOptions o = budget(2);
-  const CertifiedConstant kx = k_x(m.robot, budget(seconds_for(m, 2, 3)));
+  const CertifiedConstant kx = certify_constant(m.robot, ConstantId::kKx, budget(seconds_for(m, 2, 3)));
   const Interval kx_enclosure(kx.lower, kx.upper);
   const double radius = kx.lower;
   const Box p = domain_of(m.robot, true);
@@ -805,8 +805,8 @@ void check_ball_minima(const Loaded& m) {
   for (int i = 0; i < p.size(); ++i)
     ball_box.lo[i] = std::max(p.lo[i], -radius), ball_box.hi[i] = std::min(p.hi[i], radius);
   for (bool stiffness : {true, false}) {
-    const CertifiedConstant c = stiffness ? min_lambda_min_K_s(m.robot, kx_enclosure, o)
-                                          : min_lambda_min_B_s(m.robot, kx_enclosure, o);
+    const CertifiedConstant c = stiffness ? certify_ball_minimum(m.robot, ConstantId::kMinLambdaMinKs, kx_enclosure, o)
+                                          : certify_ball_minimum(m.robot, ConstantId::kMinLambdaMinBs, kx_enclosure, o);
     const Quantity f = [&](const Eigen::VectorXd& xp) {
       if (xp.norm() > radius) return kNaN;
       return eigenvalues_of_symmetric_part(suspension_at(m.robot, stiffness, xp)).minCoeff();
@@ -815,7 +815,7 @@ void check_ball_minima(const Loaded& m) {
     const Eigen::VectorXd w = witness_of(c, m.robot);
     ASSERT_EQ(w.size(), p.size());
     EXPECT_TRUE(inside(p, w));
-    EXPECT_LE(w.norm(), radius * (1 + 1e-12)) << c.name << ": witness outside ||x_p|| <= k_x.lower";
+    EXPECT_LE(w.norm(), radius * (1 + 1e-12)) << c.name() << ": witness outside ||x_p|| <= k_x.lower";
     EXPECT_TRUE(c.valid) << c.note;
     const Eigen::MatrixXd at_w = suspension_at(m.robot, stiffness, w);
     check(m.label, c, e, eigenvalues_of_symmetric_part(at_w).minCoeff(), kWitnessTolerance, at_w.norm());
@@ -839,18 +839,18 @@ TEST(ConstantsSoundnessSmallPassive, SuspensionSmallestEigenvaluesOnEquilibriumB
 // attained side must come from x_p = 0 alone (not from the whole passive domain).
 TEST(ConstantsSoundnessUnprovenEquilibrium, AttainedSideOfBallMinimaNeedsNoEquilibrium) {
   const Loaded& m = rover_small();
-  const CertifiedConstant kx = k_x(m.robot, budget(1));
+  const CertifiedConstant kx = certify_constant(m.robot, ConstantId::kKx, budget(1));
   const Interval unproven = Interval::raw(-std::numeric_limits<double>::infinity(), kx.upper);
   for (bool stiffness : {true, false}) {
-    const CertifiedConstant c = stiffness ? min_lambda_min_K_s(m.robot, unproven, budget(1))
-                                          : min_lambda_min_B_s(m.robot, unproven, budget(1));
+    const CertifiedConstant c = stiffness ? certify_ball_minimum(m.robot, ConstantId::kMinLambdaMinKs, unproven, budget(1))
+                                          : certify_ball_minimum(m.robot, ConstantId::kMinLambdaMinBs, unproven, budget(1));
     const Eigen::MatrixXd at_zero = suspension_at(m.robot, stiffness, Eigen::VectorXd::Zero(m.robot.n_passive));
     const double value_at_zero = eigenvalues_of_symmetric_part(at_zero).minCoeff();
     std::cout << fmt::format("[ unproven  ] {} with k_x = [-inf, {:.6g}]: [{:.10g}, {:.10g}], lambda_min at x_p = 0: {:.10g}\n",
-                             c.name, kx.upper, c.lower, c.upper, value_at_zero);
+                             c.name(), kx.upper, c.lower, c.upper, value_at_zero);
     EXPECT_GE(c.upper, value_at_zero - kDoubleTolerance * at_zero.norm())
-        << c.name << ": the attained side is below the value at the only point every ball holds";
-    EXPECT_LE(c.lower, value_at_zero + kDoubleTolerance * at_zero.norm()) << c.name;
+        << c.name() << ": the attained side is below the value at the only point every ball holds";
+    EXPECT_LE(c.lower, value_at_zero + kDoubleTolerance * at_zero.norm()) << c.name();
   }
 }
 
@@ -944,7 +944,7 @@ Interval constant_enclosure(const ConstantProblem& p, const bnb::Evaluation& e) 
 
 void check_enclosures(const Loaded& m, const std::string& name, double radius, int boxes, std::uint64_t seed) {
   const auto start = std::chrono::steady_clock::now();
-  const ConstantProblem p = constant_problem(m.robot, name, radius);
+  const ConstantProblem p = constant_problem(m.robot, *constant_id_of(name), radius);
   const PointQuantity q = point_quantity(m, name, radius);
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -993,7 +993,7 @@ void check_enclosures(const Loaded& m, const std::string& name, double radius, i
 // Boxes around equilibria (Newton from random x_a) are never excluded and enclose ||x_p*||.
 void check_equilibrium_enclosures(const Loaded& m, int boxes, std::uint64_t seed) {
   const auto start = std::chrono::steady_clock::now();
-  const ConstantProblem p = constant_problem(m.robot, "k_x");
+  const ConstantProblem p = constant_problem(m.robot, ConstantId::kKx);
   const int np = m.robot.n_passive, n = m.robot.nq();
   EquilibriumSolver solver(m);
   std::mt19937_64 rng(seed);
@@ -1058,7 +1058,7 @@ std::string run(const std::string& command, int* status) {
 
 TEST_P(ConstantsSoundness, EvalReproducesLambdaMaxHWitness) {
   const Loaded& m = model(GetParam());
-  const CertifiedConstant c = lambda_max_H(m.robot, budget(2));
+  const CertifiedConstant c = certify_constant(m.robot, ConstantId::kLambdaMaxH, budget(2));
   std::string state;
   for (const auto& [name, value] : c.witness) state += (state.empty() ? "" : ",") + fmt::format("{}={:.17g}", name, value);
   int status = -1;

@@ -23,7 +23,7 @@ std::filesystem::path model_file(const char* relative) {
 // about 1e-5, so the lower bound is within 1e-4 only with the second-order form.
 TEST(LambdaMinH, PlanarBoxAboutTheMinimiserIsBoundedToSecondOrder) {
   const RobotModel robot = load_robot_model(model_file("planar/model.yaml"));
-  const ConstantProblem p = constant_problem(robot, "lambda_min_H");
+  const ConstantProblem p = constant_problem(robot, ConstantId::kLambdaMinH);
   const int n = p.objective->dimension();
   bnb::Box box;
   for (int i = 0; i < n; ++i) box.push_back(Interval(-0.05, 0.05));
@@ -43,7 +43,7 @@ TEST(LambdaMinH, SecondOrderFormRefusesModelsAboveFourCoordinates) {
   EXPECT_THROW(Objective(constant, 5, EigenQuantity::kSmallest, BoxConstraint{}, 2), std::invalid_argument);
   EXPECT_NO_THROW(Objective(constant, 5, EigenQuantity::kSmallest, BoxConstraint{}, 1));
   // The rover (six coordinates) is bounded first-order: constructing its problem does not throw.
-  EXPECT_NO_THROW(constant_problem(load_robot_model(model_file("rover/model.yaml")), "lambda_min_H"));
+  EXPECT_NO_THROW(constant_problem(load_robot_model(model_file("rover/model.yaml")), ConstantId::kLambdaMinH));
 }
 
 }  // namespace

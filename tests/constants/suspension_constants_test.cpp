@@ -33,7 +33,7 @@ RobotModel tiny_with_stiffness(const ScratchDir& dir, const std::string& k11, co
 TEST(SuspensionConstants, DerivativeNormOfTheErratumCounterexampleIsTwoRootTwoC) {
   const ScratchDir dir;
   const RobotModel robot = tiny_with_stiffness(dir, "100 + 3*(z + pitch)", "3*(z + pitch)", "100 + 3*(z + pitch)");
-  const CertifiedConstant k = k_K(robot, tight()), paper = paper_slope_constant(robot, "k_K_paper", tight());
+  const CertifiedConstant k = certify_constant(robot, ConstantId::kKK, tight()), paper = certify_constant(robot, ConstantId::kKKPaper, tight());
   const double exact = 2 * std::sqrt(2.0) * 3;
   EXPECT_LE(k.lower, exact);
   EXPECT_GE(k.upper, exact);
@@ -49,7 +49,7 @@ TEST(SuspensionConstants, DerivativeNormOfTheErratumCounterexampleIsTwoRootTwoC)
 TEST(SuspensionConstants, AKinkedEntryIsBoundedByItsSteeperSide) {
   const ScratchDir dir;
   const RobotModel robot = tiny_with_stiffness(dir, "200", "0", "50*(1 + abs(pitch) + pitch)");
-  const CertifiedConstant k = k_K(robot, tight());
+  const CertifiedConstant k = certify_constant(robot, ConstantId::kKK, tight());
   EXPECT_GE(k.upper, 100.0);
   EXPECT_LE(k.lower, 100.0);
   EXPECT_GE(k.lower, 100.0 * (1 - 1e-6));
@@ -62,7 +62,7 @@ TEST(SuspensionConstants, DampingSlopeNormIsOfTheSymmetricPart) {
   std::string model = replaced(std::string(kTinyModel), "[\"10\", \"0\"]", "[\"10 + 4*pitch\", \"7*pitch\"]");
   model = replaced(model, "[\"0\", \"5\"]", "[\"-7*pitch\", \"5\"]");
   const RobotModel robot = load_robot_model(write_tiny_model(dir, model));
-  const CertifiedConstant b = k_B(robot, tight());
+  const CertifiedConstant b = certify_constant(robot, ConstantId::kKB, tight());
   EXPECT_LE(b.lower, 4.0);
   EXPECT_GE(b.upper, 4.0);
   EXPECT_GE(b.lower, 4.0 * (1 - 1e-5));

@@ -53,11 +53,11 @@ TEST(ResultFile, WhatItWritesReadsBack) {
     EXPECT_EQ(read.decides, written.decides) << read.id;
     EXPECT_EQ(read.margin.lower, written.margin.lower()) << read.id;
     EXPECT_EQ(read.margin.upper, written.margin.upper()) << read.id;
-    EXPECT_EQ(read.uses, written.uses) << read.id;
+    EXPECT_EQ(read.uses, names_of(written.uses)) << read.id;
   }
   ASSERT_EQ(r.constants.size(), c.verdict.report.constants.size());
   for (const auto& row : r.constants) {
-    const CertifiedConstant& k = c.verdict.report.get(row.name);
+    const CertifiedConstant& k = c.verdict.report.get(*constant_id_of(row.name));
     EXPECT_EQ(row.enclosure.lower, k.lower) << row.name;
     EXPECT_EQ(row.enclosure.upper, k.upper) << row.name;
   }

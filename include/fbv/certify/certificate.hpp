@@ -29,8 +29,8 @@ inline constexpr int kCertificateFormatVersion = 3;
 extern const char* const kCertificateScope;
 
 struct CertificateConstant {
-  std::string name;
-  Sense sense = Sense::kSupremum;
+  ConstantId id = ConstantId::kLambdaMaxH;
+  Sense sense = Sense::kSupremum;  // as claimed: the checker compares it with the constant's
   double lower = 0, upper = 0;  // the claimed enclosure
   bool valid = true;
   std::vector<std::pair<std::string, double>> witness;  // the problem's coordinates, then payload.*

@@ -35,7 +35,7 @@ struct ConditionResult {
   Truth truth = Truth::kUndecided;
   bool decides = true;      // false: reported for comparison only (the printed form of (46))
   std::string advice;       // what to change when it does not hold
-  std::vector<std::string> uses;  // the constants it depends on: what to tighten when undecided
+  std::vector<ConstantId> uses;  // the constants it depends on: what to tighten when undecided
 };
 
 // The coefficient of ||xd_p|| ||x~_p|| in V-dot: k_K k_x of (26) plus ||alpha B_skew - K_skew||,
@@ -65,7 +65,7 @@ ConditionConstants condition_constants(const ConstantsReport& report);
 void require_suspension(const RobotModel& robot);
 // What (45)-(50) need: `--certify` computes these only (k_C, lambda_min_H, max_norm_g, k_B and
 // the maxima of K_s, B_s enter the region estimate (59)-(60), not the conditions).
-const std::vector<std::string>& constants_the_conditions_use();
+const std::vector<ConstantId>& constants_the_conditions_use();
 
 struct AlphaRange {
   bool exists = false;      // certainly non-empty

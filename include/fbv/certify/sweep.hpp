@@ -24,7 +24,7 @@ struct GainsVerdict {
   Verdict verdict = Verdict::kInconclusive;
   AlphaRange alpha_range;  // (50) for the certified constants
   // The rounds certify_gains refined an inconclusive verdict in, and each round's constants.
-  std::vector<std::vector<std::string>> refinements;
+  std::vector<std::vector<ConstantId>> refinements;
 };
 // `proven`: constants already proven for this robot, taken instead of searched (compute_constants).
 // `decide_within_seconds` > 0 refines an inconclusive verdict: while a deciding condition is
