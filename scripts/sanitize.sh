@@ -20,11 +20,11 @@ cd "$(dirname "$0")/.."
 # FP flags come from the project as in every build.
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_CXX_FLAGS="-O1 -g1" \
   -DFBV_FUZZ=ON -DFBV_BUILD_BENCHMARKS=OFF >/dev/null
-cmake --build build-asan -j"$(nproc)" --target fbverify model_tests certify_tests cli_tests \
+cmake --build build-asan -j"$(nproc)" --target fbverify model_tests gains_tests cli_tests \
   fuzz_model_replay fuzz_urdf_replay fuzz_gains_replay fuzz_certificate_replay fuzzers
 tests=(
   'Expression|ModelErrors|PayloadErrors|PayloadModel|PayloadRover|LinkOverride|RoverModel|PlanarClosedForm|MujocoOracle'  # tests/model
-  'FbverifyGains|Ros1Gains|Ros2Gains|RosGains'                                           # tests/certify/gains_test
+  'FbverifyGains|Ros1Gains|Ros2Gains|RosGains'                                           # tests/gains/gains_test
   'CliErrors|CliEval|FuzzCorpusCli'                                                      # tests/cli
   '^fuzz_replay_'                                                                        # tests/fuzz
 )

@@ -9,9 +9,9 @@
 #include <optional>
 
 #include "fbv/certify/conditions.hpp"
-#include "fbv/certify/gains.hpp"
 #include "fbv/checker/check.hpp"
 #include "fbv/exit_codes.hpp"
+#include "fbv/gains/gains.hpp"
 #include "fbv/io/input_error.hpp"
 
 namespace fbv::cli {

@@ -8,8 +8,8 @@
 #include <nlohmann/json.hpp>
 
 #include "fbv/certify/conditions.hpp"
-#include "fbv/certify/gains.hpp"
 #include "fbv/constants/constants.hpp"
+#include "fbv/gains/gains.hpp"
 
 namespace fbv::cli {
 

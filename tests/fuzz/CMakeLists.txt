@@ -40,7 +40,7 @@ endfunction()
 
 fbv_fuzz_harness(model models/*/model*.yaml)
 fbv_fuzz_harness(urdf models/*/*.urdf)
-fbv_fuzz_harness(gains models/*/gains*.yaml tests/certify/data/*.yaml)
+fbv_fuzz_harness(gains models/*/gains*.yaml tests/gains/data/*.yaml)
 # Not the 6-joint Jaco's certificate: 1.6 MB that a replay takes minutes over (tens under ASan);
 # the four others cover the same format.
 fbv_fuzz_harness(certificate proofs/rover-*.cert.json proofs/planar-*.cert.json proofs/jaco-on-rover-3-joints-*.cert.json)

@@ -1,6 +1,6 @@
 // libFuzzer harness: a gains file in any of the formats load_gains recognises (fbverify, ROS 1,
 // ROS 2), read for the planar model and for the rover (whose joints the ROS seeds name).
-#include "fbv/certify/gains.hpp"
+#include "fbv/gains/gains.hpp"
 #include "fuzz_inputs.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -8,8 +8,8 @@
 
 #include <array>
 
-#include "fbv/certify/gains.hpp"
 #include "fbv/dynamics/robot_quantities.hpp"
+#include "fbv/gains/gains.hpp"
 #include "fbv/simulate/mjcf_export.hpp"
 #include "fbv/simulate/experiment.hpp"
 #include "model/test_models.hpp"

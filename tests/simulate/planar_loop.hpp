@@ -2,7 +2,7 @@
 // paper gains, the arm's target at the centre of its domain (arm_start).
 #pragma once
 
-#include "fbv/certify/gains.hpp"
+#include "fbv/gains/gains.hpp"
 #include "fbv/simulate/experiment.hpp"
 #include "model/test_models.hpp"
 

@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include "fbv/certify/gains.hpp"
 #include "fbv/dynamics/robot_quantities.hpp"
+#include "fbv/gains/gains.hpp"
 #include "fbv/io/input_error.hpp"
 #include "fbv/region/region_file.hpp"
 #include "fbv/simulate/experiment.hpp"

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "fbv/certify/gains.hpp"
 #include "fbv/constants/constants.hpp"
+#include "fbv/gains/gains.hpp"
 
 namespace fbv {
 

@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "fbv/certify/conditions.hpp"
-#include "fbv/certify/gains.hpp"
 #include "fbv/certify/sweep.hpp"
+#include "fbv/gains/gains.hpp"
 #include "fbv/model/robot_model.hpp"
 
 namespace fbv::report {

@@ -32,7 +32,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "fbv/certify/gains.hpp"
+#include "fbv/gains/gains.hpp"
 #include "fbv/simulate/mujoco_model.hpp"
 
 namespace fbv {

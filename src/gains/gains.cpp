@@ -1,7 +1,7 @@
 // Gains files -> Gains: the fbverify format (matrices over the active joints) and ROS 1 / ROS 2
 // controller configurations (diagonal gains found by joint name), with a finding wherever the
 // controller that would run differs from the PID the theorem is about.
-#include "fbv/certify/gains.hpp"
+#include "fbv/gains/gains.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>

@@ -1,7 +1,7 @@
 // Gains input: the fbverify format (scalar / diagonal / full matrices, joint order, exact
 // symmetry), ROS 1 and ROS 2 controller files mapped by joint name (the authors' real file
 // among them), the lint rules, and bad input that must be refused with file and line.
-#include "fbv/certify/gains.hpp"
+#include "fbv/gains/gains.hpp"
 
 #include <gtest/gtest.h>
 
@@ -25,7 +25,7 @@ fs::path source_dir() {
   if (const char* dir = std::getenv("FBV_SOURCE_DIR")) return dir;
   return fs::path(__FILE__).parent_path().parent_path().parent_path();
 }
-fs::path data(const std::string& name) { return source_dir() / "tests/certify/data" / name; }
+fs::path data(const std::string& name) { return source_dir() / "tests/gains/data" / name; }
 
 const RobotModel& rover() {
   static const RobotModel m = fbv::load_robot_model(source_dir() / "models/rover/model.yaml");
@@ -220,7 +220,7 @@ TEST(FbverifyGains, MalformedYamlIsBadInput) {
   expect_refused(write("- 1\n- 2\n"), planar(), 1, "must be a mapping");
   expect_refused(write(""), planar(), 0, "must be a mapping");
   EXPECT_THROW(fbv::model_path_of_gains(write("K_P: [1, 2\n")), InputError);
-  expect_refused(source_dir() / "tests/certify/data/no-such-file.yaml", planar(), 0, "cannot read");
+  expect_refused(source_dir() / "tests/gains/data/no-such-file.yaml", planar(), 0, "cannot read");
 }
 
 TEST(FbverifyGains, AlphaMustBePositive) {
