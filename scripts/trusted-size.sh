@@ -21,6 +21,6 @@ count "the trusted core: intervals, rounding, elementary functions, the certific
   include/fbv/core/*.hpp src/core/*.cpp src/certify/certificate.cpp include/fbv/certify/certificate.hpp \
   include/fbv/checker/*.hpp src/checker/*.cpp
 count "what the replay re-evaluates boxes with: models, dynamics, objectives, eigenvalue bounds" \
-  include/fbv/model/*.hpp src/model/*.cpp include/fbv/dynamics/*.hpp include/fbv/linalg/*.hpp src/linalg/*.cpp \
+  include/fbv/model/*.hpp include/fbv/model/detail/*.hpp src/model/*.cpp include/fbv/dynamics/*.hpp include/fbv/linalg/*.hpp src/linalg/*.cpp \
   include/fbv/bnb/box.hpp include/fbv/bnb/cover.hpp include/fbv/bnb/function_objective.hpp \
   include/fbv/constants/matrix_eigen_objective.hpp src/constants/*_constant*.cpp src/constants/equilibrium_bound.cpp

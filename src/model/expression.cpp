@@ -17,10 +17,12 @@ namespace fbv {
 
 namespace {
 
-using Op = Expression::Op;
-using Combine = Expression::Combine;
-using Constant = Expression::Constant;
-using Program = Expression::Program;
+using expression_detail::Combine;
+using expression_detail::Constant;
+using expression_detail::Node;
+using expression_detail::Op;
+using expression_detail::Operand;
+using expression_detail::Program;
 
 // Bounds the recursion of the parser and of the evaluator (a level adds at most five tree
 // levels: exp(y*log(x)) inside a sum of products), so that hostile input cannot overflow the
@@ -182,7 +184,6 @@ std::map<LeafKey, std::int32_t> choose_leaves(const Ast& root, Program& p) {
 }
 
 std::int32_t emit(const Ast& a, const std::map<LeafKey, std::int32_t>& leaves, Program& p) {
-  using Node = Expression::Node;
   switch (a.op) {
     case Op::kConstant:
       p.constants.push_back(a.constant);
@@ -195,7 +196,7 @@ std::int32_t emit(const Ast& a, const std::map<LeafKey, std::int32_t>& leaves, P
       break;
     case Op::kSum:
     case Op::kProduct: {
-      std::vector<Expression::Operand> operands;
+      std::vector<Operand> operands;
       for (std::size_t i = 0; i < a.args.size(); ++i) {
         const Ast& arg = *a.args[i];
         if (arg.is_constant()) {
@@ -711,7 +712,7 @@ std::optional<Finding> first_outside(const Program& p, std::span<const Interval>
   };
   std::vector<Interval> leaf_values(p.leaves.size());
   for (std::size_t i = 0; i < p.leaves.size(); ++i) {
-    const Expression::Node& leaf = p.leaves[i];
+    const Node& leaf = p.leaves[i];
     const Interval& v = x[leaf.a];
     if (leaf.op == Op::kSinCos) {
       const SinCos sc = sincos(v);
@@ -724,7 +725,7 @@ std::optional<Finding> first_outside(const Program& p, std::span<const Interval>
   }
   std::vector<Interval> value(p.nodes.size());
   for (std::size_t i = 0; i < p.nodes.size(); ++i) {
-    const Expression::Node& n = p.nodes[i];
+    const Node& n = p.nodes[i];
     switch (n.op) {
       case Op::kConstant: value[i] = p.constants[n.a].enclosure; break;
       case Op::kVariable: value[i] = x[n.a]; break;
@@ -733,7 +734,7 @@ std::optional<Finding> first_outside(const Program& p, std::span<const Interval>
       case Op::kProduct: {
         Interval acc;
         for (std::int32_t k = 0; k < n.b; ++k) {
-          const Expression::Operand& o = p.operands[n.a + k];
+          const Operand& o = p.operands[n.a + k];
           const Interval& v = o.constant ? p.constants[o.index].enclosure : value[o.index];
           if (o.combine == Combine::kDivide && v.contains_zero())
             return Finding{v == Interval(0.0) ? Inside::kNo : Inside::kUnknown, "a division by a value that may be 0",
