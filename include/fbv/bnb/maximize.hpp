@@ -67,6 +67,7 @@ struct Cover {
 };
 
 enum class Status { kGapReached, kBudgetExhausted };
+const char* to_string(Status s);
 
 // When the search first proved a relative gap of at most `gap` (benchmarks/results/tightness.md
 // reads these: one run gives the time to every coarser gap on the way to the target).
@@ -76,7 +77,6 @@ struct GapMilestone {
   std::size_t boxes;
 };
 inline constexpr double kMilestoneGaps[] = {1e-1, 1e-2, 1e-3};
-const char* to_string(Status s);
 
 struct Options {
   double relative_gap = 1e-3;
