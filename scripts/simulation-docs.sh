@@ -70,10 +70,12 @@ MuJoCo's mass matrix and bias forces equal fbverify's to 1e-9 at random states).
   force (`qfrc_applied`).
 - **Suspension** (7), on the passive coordinates measured from the preloaded rest position:
   τ_p = −K_s(x_p)x_p − B_s(x_p)ẋ_p + w, where w is the constant weight the spring preload cancels
-  (docs/method.md, "Preload"). Its equilibria are those of (32), g_p,eff(x_p*) = −K_s(x_p*)x_p*; the
-  paper's x̃_p is x_p − x_p*.
-- **Controller** (6) in the form the paper analyses, (8)–(9), with x̃ = x − x_d:
-  τ_a = −(K_P − K_I/α)x̃_a − K_D ẋ_a + K_I â, dâ/dt = −x̃_a − ẋ_a/α. This is
+  (`RobotModel::cancelled_weight`; docs/method.md, "Preload"). Its equilibria are those of (32),
+  g_p,eff(x_p*) = −K_s(x_p*)x_p*; the paper's x̃_p is x_p − x_p*.
+- **Controller** (6) in the form the paper analyses, (8)–(9), with x̃ = x − x_d (the paper's
+  convention, Section II: a joint below its target has x̃ < 0):
+  τ_a = −(K_P − K_I/α)x̃_a − K_D ẋ_a + K_I â, dâ/dt = −x̃_a − ẋ_a/α. Integrating (8),
+  K_I â(t) = K_I â(0) − K_I ∫x̃_a − (K_I/α)(x̃_a(t) − x̃_a(0)): this is
   τ_a = −K_P x̃_a − K_D ẋ_a − K_I ∫x̃_a with the integral started at −(â(0) + x̃_a(0)/α)
   (tests/simulate/closed_loop_test.cpp checks the identity along a trajectory).
 - **Moves.** The arm starts at rest at the centre of its domain, the base at rest at its
@@ -89,12 +91,14 @@ MuJoCo's mass matrix and bias forces equal fbverify's to 1e-9 at random states).
   peak |x_p| of each passive coordinate (mean over the moves of each move's peak; compare with the
   domain D the certificate covers) and the number of moves that left D.
 - **Integrator.** Classical RK4 on the whole closed-loop state (x, ẋ, â), the forces evaluated at
-  every stage (a continuous-time controller, as in the theorem), step 0.2 ms. The fastest mode of
-  the closed loop is the damping of the lightest arm link, |eig(H⁻¹ diag(B_s, K_D))| up to
-  ~8900 s⁻¹ on the rover (~5100 s⁻¹ planar, maxima over 20000 states of D): RK4 diverges at 1 ms
-  on both models and at 0.5 ms on the rover; 0.2 ms keeps h|λ| ≤ 1.8, inside RK4's stability
-  limit 2.78. Every run below was repeated at 0.1 ms (`--check-step`); the largest relative
-  change of a metric is in the last column (overshoot relative to max(overshoot, 1 point)).
+  every stage (a continuous-time controller, as in the theorem: no zero-order hold), step 0.2 ms.
+  MuJoCo's own `mj_step` would hold `qfrc_applied` over the step and cannot integrate â. The
+  fastest mode of the closed loop is the damping of the lightest arm link, |eig(H⁻¹ diag(B_s, K_D))|
+  up to ~8900 s⁻¹ on the rover (~5100 s⁻¹ planar, maxima over 20000 states of D): RK4 diverges at
+  1 ms on both models and at 0.5 ms on the rover; 0.2 ms keeps h|λ| ≤ 1.8, inside RK4's stability
+  limit 2.78, and the fast modes, which decay in well under 1 ms, decay in the simulation too.
+  Every run below was repeated at 0.1 ms (`--check-step`); the largest relative change of a
+  metric is in the last column (overshoot relative to max(overshoot, 1 point)).
 
 ## Table II: average over 36 moves and every active joint
 
