@@ -1,26 +1,8 @@
 // PID gains to certify: from an fbverify gains file, or from a ROS control configuration
 // (ROS 1 control_toolbox `pid: {p, i, d, ...}` per controller, ROS 2 `gains: <joint>: {p, i, d}`)
-// mapped onto the model's active joints by joint name. Decimals are enclosed rigorously.
-//
-// fbverify gains file (YAML):
-//   model: ../models/rover/model.yaml   # optional; relative to this file, or absolute
-//   alpha: 0.5                          # optional; absent: fbverify searches the valid range
-//   joints: [Joint_1, Joint_2, Joint_3] # optional; the order of the rows below (default: the
-//                                       # model's active order); must be the active joints
-//   K_P: 70.369                         # a number (times the identity),
-//   K_I: [25, 25, 25]                   # a list (the diagonal),
-//   K_D: [[13, 0, 0], [0, 13, 0], [0, 0, 13]]  # or a full symmetric matrix (list of rows)
-// A ROS file is recognised by its structure (controller maps with `type:`/`joint:`, or
-// `ros__parameters:`, or a `gains:` block) and has no `model:`.
-//
-// What is bad input (InputError) and what is a finding (LintFinding) is decided by one rule:
-// input the theorem cannot even be stated for is an error (wrong sizes, non-symmetric or
-// non-finite gains, gains or alpha beyond 1e12 in magnitude or alpha below 1e-12 (the
-// conditions' bounds would overflow), an active joint without gains, two controllers for one joint, a controller
-// that is not a joint-space position PID commanding torque on an active joint); gains the
-// theorem can be stated for but that will fail its conditions (a K_I that is only positive
-// semidefinite, K_I = 0) load, with a warning: the verdict "not certified" belongs to the
-// conditions, not to the parser.
+// mapped onto the model's active joints by joint name. Decimals are enclosed rigorously. The
+// formats, and which input is an error (InputError) and which loads with a finding
+// (LintFinding): docs/gains-format.md.
 #pragma once
 
 #include <filesystem>
