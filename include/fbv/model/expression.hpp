@@ -1,23 +1,8 @@
 // Expressions of the model file (suspension matrix entries, ranges): parsed once, evaluated on
 // double, Interval and Dual<...> scalars. Decimal numbers are enclosed (Interval::from_decimal),
 // never rounded to a double, except when evaluating on double (point evaluation, no rigour):
-// there a number is its nearest double and a parameter the midpoint of its enclosure.
-//
-// Grammar (Python's precedence, so the authors' Python-syntax data reads as they meant it):
-//           expr   := term (('+'|'-') term)*
-//           term   := unary (('*'|'/') unary)*
-//           unary  := ('-'|'+') unary | power          -x**2 is -(x**2), as in Python
-//           power  := atom (('^'|'**') unary)?         right-associative: 2**3**2 is 2**9
-//           atom   := number | name | name '(' expr ')' | '(' expr ')'
-//           functions: sin cos tan sqrt exp log abs;  constant: pi
-// A power whose exponent is a constant integer (x**2, x**-1, x**(1+1)) is an integer power
-// (tight: even powers are nonnegative on every interval). Any other power is exp(y*log(x)),
-// which is only meaningful for x > 0: where x <= 0 the double result is NaN and the interval
-// result encloses only the part of the box where x > 0 (as sqrt and log do), so callers must
-// prove the arguments inside their domains first (domain_violation; the model loader does).
-//
-// Subexpressions without variables are computed once at parse time, both as an Interval
-// enclosure and as a double; a constant that is not finite (1/0, log(-1)) is an input error.
+// there a number is its nearest double and a parameter the midpoint of its enclosure. The
+// grammar (Python's precedence), powers and constant folding: docs/model-format.md, "Expressions".
 #pragma once
 
 #include <array>
