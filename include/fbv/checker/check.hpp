@@ -1,22 +1,9 @@
 // The certificate checker: replays a certificate without any search, and trusts nothing in it
 // but the proof. Kept apart from the search code (src/bnb, src/constants) so that what must be
-// trusted stays small.
-//
-// From the file it takes the inputs' hashes, each constant's cover (split tree) and witness,
-// and alpha where fbverify chose it. Everything else is recomputed from the model and the gains
-// file and compared with what the file claims: which files the loaders read (the hash table
-// must name exactly those, as regular files), the domain (names, order, bounds), alpha (the
-// gains file's, exactly, when it gives one), each constant's sense, domain and coordinates (from
-// constant_problem), its proven bound (every node of the cover re-evaluated with the
-// constant's inclusion function, each leaf's bound compared), its attained side (the witness,
-// inside the domain, re-evaluated), its validity (k_x: no leaf that may hold an equilibrium
-// touches the passive boundary), every condition and the verdict. Any disagreement fails.
-//
-// With `exact`, sin, cos, tan, exp and log are MPFI's proven functions instead of glibc's
-// (fbv/checker/mpfi_elementary.hpp): the replay then does not rest on kTranscendentalAssumption.
-// Its recomputed numbers may differ from the claimed ones in the last digits (midpoint-dependent
-// steps); within a relative 1e-12 they confirm the claim, and the conditions and the verdict are
-// always derived from the recomputed numbers, never from the file's.
+// trusted stays small. Everything else is recomputed from the model and the gains file and
+// compared with what the file claims; any disagreement fails. With `exact`, sin, cos, tan, exp
+// and log are MPFI's proven functions (fbv/checker/mpfi_elementary.hpp): the replay then does
+// not rest on kTranscendentalAssumption. Every rule checked: docs/certificate-format.md.
 #pragma once
 
 #include <filesystem>
