@@ -1,20 +1,9 @@
 // The region-of-attraction cross-check (`fbverify simulate GAINS --from-region N`): initial
 // states sampled inside the region `fbverify region` proves (docs/region.md), each simulated in
 // MuJoCo; along every trajectory the Lyapunov function V (15) must never exceed its initial
-// value and the state must converge to the target. The theorem says both hold for every state of
-// the region on the model the constants describe; MuJoCo integrates that same model, so a
-// violation beyond the integrator's error is a counterexample: a soundness bug or a model
-// mismatch (docs/simulation.md).
-//
-// What is sampled: half of the states on each slice of the region, at one target x_a,d (the
-// centre of the active domain, the farthest point from its edges), the base equilibrium x_p* of
-// that target (base_equilibrium), a~(0) = 0 (the integrator preloaded with K_I^-1 g_a(x_d)), the
-// initial condition the region's level is stated for:
-//   active-rest   x~_a = 0, xd_a = 0, (x~_p, xd_p) perturbed;
-//   passive-rest  x~_p = 0, xd_p = 0, (x~_a, xd_a) perturbed.
-// Norms uniform in the slice's extent rectangle (which contains the slice), directions uniform
-// on the spheres, kept when inside_region says the state is inside (rejection sampling: the
-// samples are uniform in the norms' part of the region, boundary included).
+// value and the state must converge to the target, or the state is a counterexample. What is
+// sampled and what a counterexample means: docs/simulation.md, "Region-of-attraction
+// cross-check".
 #pragma once
 
 #include <cstdint>
