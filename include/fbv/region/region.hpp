@@ -1,19 +1,9 @@
 // Stability regions (paper Section IV, eqs. (15), (26), (56)-(61), Fig. 3 and Fig. 5) from
 // certified constants, with {l > 0} excluded by interval evaluation over adaptive cells.
-//
-// Everything is a function of four norms, n = (||x~_p||, ||x~_a||, ||xd_p||, ||xd_a||):
-//   xi     (59), an upper bound of V - V(x_d) without the integral term (the paper's form adds
-//          m_tot g ||x~_p|| + max||g(x_d)|| ||x~|| and leaves the constant c of (58) out; the
-//          sound form bounds P_g(x) - P_g(x_d) - x~^T g(x_d) by k_g ||x~||^2 / 2 instead);
-//   psi    a lower bound of V - V(x_d) from (15);
-//   l      an upper bound of dV/dt, (26) evaluated with eigenvalue bounds (= (60) without its
-//          second count of alpha k_K k_x ||x~_p||^2).
-// Two levels are computed (docs/region.md says why and what each proves):
-//   paper  per slice, the largest c with {xi <= c} in the slice free of {l > 0} and inside D:
-//          the paper's construction, reproduced; not an invariance proof;
-//   sound  the largest c with {psi <= c} (in all four norms: trajectories leave the slices)
-//          free of {l > 0} and inside D; the region {xi_sound + alpha/2 a~^T K_I a~ < c} is then
-//          positively invariant and attracted to the equilibrium.
+// Everything is a function of four norms, n = (||x~_p||, ||x~_a||, ||xd_p||, ||xd_a||). Two
+// levels: the paper's construction per slice, reproduced, not an invariance proof; and the sound
+// level, whose region {xi_sound + alpha/2 a~^T K_I a~ < c} is positively invariant and attracted
+// to the equilibrium. The formulas, and what each level proves: docs/region.md.
 #pragma once
 
 #include <array>
@@ -74,6 +64,10 @@ struct XiCoefficients {
 XiCoefficients xi_paper_coefficients(const RegionConstants& c);
 XiCoefficients xi_sound_coefficients(const RegionConstants& c);
 
+// xi: (59), an upper bound of V - V(x_d) without the integral term (the paper's form leaves the
+// constant c of (58) out; the sound form bounds the potential's remainder by k_g ||x~||^2 / 2);
+// psi: a lower bound of V - V(x_d) from (15); ell: l, an upper bound of dV/dt, (26) evaluated
+// with eigenvalue bounds (= (60) without its second count of alpha k_K k_x ||x~_p||^2).
 // Enclosures (Interval, needs a RoundingScope) and plain double values (for tests).
 template <class S>
 S xi(const XiCoefficients& k, const NormsOf<S>& n);
