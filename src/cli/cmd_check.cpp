@@ -1,4 +1,4 @@
-// fbverify check CERT...: replays certificates (see fbv/checker/check.hpp for what it covers).
+// fbverify check CERT...: replays certificates (docs/certificate-format.md lists what it covers).
 // Several certificates (`fbverify check proofs/*.cert.json`) are one CI gate: every one is
 // replayed, and the command succeeds only if every one replays and certifies.
 #include <iostream>

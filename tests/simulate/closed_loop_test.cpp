@@ -110,7 +110,7 @@ TEST(ClosedLoop, BaseStartsAtItsEquilibrium) {
   }
 }
 
-// (9) with a^(0) = 0 is (6) with its integral started at -x~_a(0)/alpha (closed_loop.hpp).
+// (9) with a^(0) = 0 is (6) with its integral started at -x~_a(0)/alpha (docs/simulation.md).
 TEST(ClosedLoop, AdaptiveFormIsThePidWithItsIntegralStartedAtMinusErrorOverAlpha) {
   const RobotModel robot = load_robot_model(shipped_model("planar/model.yaml"));
   const MujocoModel mujoco(robot);

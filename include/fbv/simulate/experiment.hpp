@@ -29,7 +29,7 @@ Eigen::VectorXd base_equilibrium(const RobotModel& robot, const Eigen::VectorXd&
 // The arm at rest at x_a, the base at rest at its equilibrium for x_a, a^ = 0.
 ClosedLoopState rest_state(const RobotModel& robot, const Eigen::VectorXd& x_a);
 
-// Where the controller's integral starts for a step from x_a(0) to x_a,d (closed_loop.hpp):
+// Where the controller's integral starts for a step from x_a(0) to x_a,d (docs/simulation.md):
 //   kAdaptiveZero  a^(0) = 0 (the paper's Fig. 6 and the theorem's natural start): (6) with its
 //                  integral at -x~_a(0)/alpha, a kick that the slow integral mode then unwinds;
 //   kPidZero       int x~_a = 0 at t = 0, i.e. a^(0) = -x~_a(0)/alpha: (6) as a PID
