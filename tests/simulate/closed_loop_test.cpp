@@ -8,8 +8,8 @@
 
 #include <array>
 
-#include "fbv/certify/gains.hpp"
 #include "fbv/dynamics/robot_quantities.hpp"
+#include "fbv/gains/gains.hpp"
 #include "fbv/simulate/mjcf_export.hpp"
 #include "fbv/simulate/experiment.hpp"
 #include "model/test_models.hpp"
@@ -110,7 +110,7 @@ TEST(ClosedLoop, BaseStartsAtItsEquilibrium) {
   }
 }
 
-// (9) with a^(0) = 0 is (6) with its integral started at -x~_a(0)/alpha (closed_loop.hpp).
+// (9) with a^(0) = 0 is (6) with its integral started at -x~_a(0)/alpha (docs/simulation.md).
 TEST(ClosedLoop, AdaptiveFormIsThePidWithItsIntegralStartedAtMinusErrorOverAlpha) {
   const RobotModel robot = load_robot_model(shipped_model("planar/model.yaml"));
   const MujocoModel mujoco(robot);
