@@ -12,7 +12,7 @@
 #include <sstream>
 #include <string>
 
-#include "fbv/certify/conditions.hpp"
+#include "fbv/conditions/conditions.hpp"
 #include "fbv/constants/constants.hpp"
 
 namespace {

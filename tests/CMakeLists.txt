@@ -15,7 +15,7 @@ set(ORACLE_LIBS ${FBV_MPFI_LIBRARIES})
 find_package(orocos_kdl QUIET)
 file(GLOB CORE_TEST_SOURCES CONFIGURE_DEPENDS core/*.cpp)
 fbv_add_test_suite(core_tests SOURCES ${CORE_TEST_SOURCES} LIBS fbv_core TBB::tbb ${ORACLE_LIBS})
-foreach(layer io model dynamics linalg gains bnb constants certify checker report region simulate cli)
+foreach(layer io model dynamics linalg gains bnb search problems constants conditions certify checker report region simulate cli)
   file(GLOB layer_sources CONFIGURE_DEPENDS ${layer}/*.cpp)
   if(layer_sources)
     fbv_add_test_suite(${layer}_tests SOURCES ${layer_sources} LIBS fbv ${ORACLE_LIBS})
@@ -37,7 +37,7 @@ set_tests_properties(Layers.AnIncludeOfAHigherLayerFails PROPERTIES
 
 # The checker links neither the simulator nor the layers above it (cmake/check_link_closure.cmake),
 # and a closure that holds MuJoCo must fail the check.
-set(checker_forbidden "mujoco;fbv_simulate;fbv_region;fbv_report;fbv_cli")
+set(checker_forbidden "mujoco;fbv_simulate;fbv_region;fbv_report;fbv_cli;fbv_search;fbv_constants;fbv_certify;TBB")
 add_test(NAME Layers.CheckerLinksNoSimulator COMMAND ${CMAKE_COMMAND} -DCLOSURE=${PROJECT_BINARY_DIR}/checker-links.txt
          "-DFORBIDDEN=${checker_forbidden}" -P ${PROJECT_SOURCE_DIR}/cmake/check_link_closure.cmake)
 set(with_mujoco ${CMAKE_CURRENT_BINARY_DIR}/link-check-with-mujoco.txt)

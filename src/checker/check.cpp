@@ -12,9 +12,9 @@
 #include <stdexcept>
 
 #include "fbv/bnb/box.hpp"
-#include "fbv/certify/certificate.hpp"
+#include "fbv/conditions/certificate.hpp"
 #include "fbv/checker/mpfi_elementary.hpp"
-#include "fbv/constants/constants.hpp"
+#include "fbv/problems/constant_problem.hpp"
 #include "fbv/exit_codes.hpp"
 #include "fbv/io/input_error.hpp"
 #include "fbv/io/input_file.hpp"

@@ -8,8 +8,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
-#include "fbv/certify/certificate.hpp"
-#include "fbv/certify/conditions.hpp"
+#include "fbv/conditions/certificate.hpp"
+#include "fbv/conditions/conditions.hpp"
 #include "fbv/certify/sweep.hpp"
 #include "fbv/exit_codes.hpp"
 #include "fbv/io/input_error.hpp"

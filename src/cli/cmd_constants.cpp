@@ -6,7 +6,7 @@
 #include "cli/commands.hpp"
 #include "fbv/constants/constants.hpp"
 #include "fbv/exit_codes.hpp"
-#include "fbv/constants/constants_json.hpp"
+#include "fbv/problems/constants_json.hpp"
 
 namespace fbv::cli {
 namespace {

@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
-#include "fbv/constants/constants_json.hpp"
+#include "fbv/problems/constants_json.hpp"
 #include "fbv/dynamics/coriolis.hpp"
 #include "fbv/dynamics/gravity_jacobian.hpp"
 #include "fbv/dynamics/robot_quantities.hpp"

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
-#include "fbv/constants/constants_json.hpp"
+#include "fbv/problems/constants_json.hpp"
 #include "fbv/exit_codes.hpp"
 #include "fbv/model/robot_model.hpp"
 

@@ -6,12 +6,12 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
-#include "fbv/certify/certificate.hpp"
-#include "fbv/certify/conditions.hpp"
+#include "fbv/conditions/certificate.hpp"
+#include "fbv/conditions/conditions.hpp"
 #include "fbv/certify/sweep.hpp"
 #include "fbv/certify/tune.hpp"
 #include "fbv/exit_codes.hpp"
-#include "fbv/constants/constants_json.hpp"
+#include "fbv/problems/constants_json.hpp"
 #include "fbv/gains/gains.hpp"
 #include "fbv/io/input_error.hpp"
 #include "fbv/io/output_file.hpp"

@@ -8,7 +8,7 @@
 #include <limits>
 #include <optional>
 
-#include "fbv/certify/conditions.hpp"
+#include "fbv/conditions/conditions.hpp"
 #include "fbv/checker/check.hpp"
 #include "fbv/exit_codes.hpp"
 #include "fbv/gains/gains.hpp"

@@ -7,7 +7,7 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 
-#include "fbv/certify/conditions.hpp"
+#include "fbv/conditions/conditions.hpp"
 #include "fbv/constants/constants.hpp"
 #include "fbv/gains/gains.hpp"
 

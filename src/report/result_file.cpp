@@ -3,9 +3,9 @@
 #include <limits>
 #include <sstream>
 
-#include "fbv/bnb/maximize.hpp"
-#include "fbv/certify/certificate.hpp"
-#include "fbv/constants/constants_json.hpp"
+#include "fbv/bnb/result.hpp"
+#include "fbv/conditions/certificate.hpp"
+#include "fbv/problems/constants_json.hpp"
 #include "fbv/core/interval.hpp"
 #include "fbv/io/input_error.hpp"
 #include "fbv/io/input_file.hpp"

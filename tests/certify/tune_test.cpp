@@ -5,7 +5,7 @@
 #include <cmath>
 #include <random>
 
-#include "certify/example_constants.hpp"
+#include "conditions/example_constants.hpp"
 #include "fbv/io/input_error.hpp"
 
 namespace fbv {

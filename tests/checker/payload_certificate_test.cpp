@@ -8,8 +8,9 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
-#include "fbv/certify/certificate.hpp"
+#include "fbv/conditions/certificate.hpp"
 #include "fbv/checker/check.hpp"
+#include "fbv/constants/constants.hpp"
 #include "fbv/dynamics/robot_quantities.hpp"
 
 namespace fbv {

@@ -8,7 +8,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "fbv/certify/certificate.hpp"
+#include "fbv/conditions/certificate.hpp"
 #include "fbv/certify/sweep.hpp"
 #include "fbv/checker/check.hpp"
 #include "fbv/io/input_error.hpp"

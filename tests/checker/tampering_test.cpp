@@ -16,7 +16,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
-#include "fbv/certify/certificate.hpp"
+#include "fbv/conditions/certificate.hpp"
 #include "fbv/certify/sweep.hpp"
 #include "fbv/checker/check.hpp"
 #include "fbv/exit_codes.hpp"

@@ -22,7 +22,7 @@
 //     under a small budget would hide a wrong inclusion function);
 //   * min_lambda_min_*: the attained side (upper) is the value at the witness, which lies in
 //     the ball ||x_p|| <= k_x.lower; with an unproven k_x (lower = -inf) the ball is {0}.
-//     Both failed before the fix in src/constants/suspension_constants.cpp (upper was the
+//     Both failed before the fix in src/problems/suspension_constants.cpp (upper was the
 //     smaller of the two searches' witness values, one of them from the ball of k_x.upper);
 //   * EvalReproducesLambdaMaxHWitness: `fbverify eval --json` at the witness of lambda_max_H
 //     gives back the certified lower bound from the H it prints.

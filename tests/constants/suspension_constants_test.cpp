@@ -1,4 +1,4 @@
-// k_K and k_B (src/constants/suspension_constants.cpp) on suspensions whose derivative norm is
+// k_K and k_B (src/problems/suspension_constants.cpp) on suspensions whose derivative norm is
 // known in closed form: the counterexample of erratum 9, where the paper's (27) is below what
 // (35) needs, and an entry with a kink, where the nested duals once picked the wrong branch.
 #include <gtest/gtest.h>

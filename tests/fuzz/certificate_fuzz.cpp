@@ -1,7 +1,7 @@
 // libFuzzer harness: a certificate file through the reader the checker uses
 // (CertificateFile::read). Replaying a parsed certificate re-evaluates its covers, far too dear
 // per input; the reader is where untrusted bytes meet the code.
-#include "fbv/certify/certificate.hpp"
+#include "fbv/conditions/certificate.hpp"
 #include "fuzz_inputs.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -4,7 +4,7 @@
 // chassis carries the arm; the variant has joints 1-3 active.
 #include <gtest/gtest.h>
 
-#include "fbv/certify/certificate.hpp"
+#include "fbv/conditions/certificate.hpp"
 #include "test_models.hpp"
 
 namespace fbv::test {

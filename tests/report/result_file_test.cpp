@@ -4,7 +4,7 @@
 // the current one and none (results older than the key) are read.
 #include <gtest/gtest.h>
 
-#include "fbv/certify/certificate.hpp"
+#include "fbv/conditions/certificate.hpp"
 #include "fbv/certify/sweep.hpp"
 #include "fbv/io/input_error.hpp"
 #include "fbv/model/robot_model.hpp"

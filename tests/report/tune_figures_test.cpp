@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "certify/example_constants.hpp"
+#include "conditions/example_constants.hpp"
 
 namespace fbv {
 namespace {

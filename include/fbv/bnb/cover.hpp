@@ -2,13 +2,24 @@
 // partition the domain exactly: every split is bisect() at the box midpoint.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <stdexcept>
+#include <vector>
 
 #include "fbv/bnb/box.hpp"
-#include "fbv/bnb/maximize.hpp"
 
 namespace fbv::bnb {
+
+// The bisection tree in preorder: for each node, the split dimension, or -1 for a leaf;
+// leaf_bound lists, in the same order, each leaf's certified bound of f: an upper bound when
+// maximising, a lower bound when minimising.
+struct Cover {
+  Box domain;
+  bool minimizing = false;
+  std::vector<std::int16_t> splits;
+  std::vector<double> leaf_bound;
+};
 
 // Calls visit(leaf box, leaf bound) in preorder. Throws std::invalid_argument if the split
 // sequence is not a complete binary tree over the domain, or a split cannot be made.

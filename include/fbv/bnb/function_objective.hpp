@@ -14,7 +14,7 @@
 #include <utility>
 #include <vector>
 
-#include "fbv/bnb/maximize.hpp"
+#include "fbv/bnb/objective.hpp"
 #include "fbv/core/dual.hpp"
 
 namespace fbv::bnb {

@@ -9,7 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "fbv/certify/conditions.hpp"
+#include "fbv/conditions/conditions.hpp"
+#include "fbv/constants/constants.hpp"
 
 namespace fbv {
 

@@ -10,7 +10,8 @@
 #include <optional>
 #include <string>
 
-#include "fbv/certify/conditions.hpp"
+#include "fbv/conditions/conditions.hpp"
+#include "fbv/constants/constants.hpp"
 
 namespace fbv {
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "fbv/certify/conditions.hpp"
+#include "fbv/conditions/conditions.hpp"
 
 namespace fbv {
 

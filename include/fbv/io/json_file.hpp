@@ -1,6 +1,6 @@
 // A JSON file that fbverify wrote (a result, a region.json), read whole as read_input_file does
 // and parsed; malformed JSON is an InputError naming the file and what was expected. Certificates
-// have their own stricter parser (duplicate keys refused, src/certify/certificate.cpp).
+// have their own stricter parser (duplicate keys refused, src/conditions/certificate.cpp).
 #pragma once
 
 #include <cstddef>

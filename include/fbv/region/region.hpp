@@ -12,7 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "fbv/certify/conditions.hpp"
+#include "fbv/conditions/conditions.hpp"
+#include "fbv/constants/constants.hpp"
 #include "fbv/core/eigen.hpp"
 
 namespace fbv {

@@ -13,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-#include "fbv/certify/conditions.hpp"
+#include "fbv/conditions/conditions.hpp"
 #include "fbv/report/result_file.hpp"
 #include "fbv/report/xml_escape.hpp"
 

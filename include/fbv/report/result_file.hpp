@@ -13,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-#include "fbv/certify/conditions.hpp"
+#include "fbv/conditions/conditions.hpp"
 #include "fbv/certify/sweep.hpp"
 #include "fbv/gains/gains.hpp"
 #include "fbv/model/robot_model.hpp"

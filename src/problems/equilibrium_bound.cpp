@@ -14,7 +14,7 @@
 #include <Eigen/LU>
 
 #include "fbv/bnb/cover.hpp"
-#include "fbv/constants/constants.hpp"
+#include "fbv/problems/constant_problem.hpp"
 #include "fbv/core/affine.hpp"
 #include "fbv/core/dual.hpp"
 #include "fbv/dynamics/passive_equilibrium.hpp"

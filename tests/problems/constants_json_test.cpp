@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "fbv/constants/constants_json.hpp"
+#include "fbv/problems/constants_json.hpp"
 
 namespace fbv {
 namespace {

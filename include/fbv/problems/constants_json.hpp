@@ -3,7 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "fbv/constants/constants.hpp"
+#include "fbv/problems/constant_problem.hpp"
 
 namespace fbv {
 

@@ -1,4 +1,4 @@
-#include "fbv/bnb/maximize.hpp"
+#include "fbv/search/maximize.hpp"
 
 #include <gtest/gtest.h>
 

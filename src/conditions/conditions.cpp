@@ -1,4 +1,4 @@
-#include "fbv/certify/conditions.hpp"
+#include "fbv/conditions/conditions.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>

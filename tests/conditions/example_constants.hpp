@@ -1,7 +1,7 @@
 // Constants of the rover's magnitude for the condition and tuning tests.
 #pragma once
 
-#include "fbv/certify/conditions.hpp"
+#include "fbv/conditions/conditions.hpp"
 
 namespace fbv::test {
 

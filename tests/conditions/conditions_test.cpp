@@ -1,10 +1,10 @@
-#include "fbv/certify/conditions.hpp"
+#include "fbv/conditions/conditions.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "certify/example_constants.hpp"
+#include "conditions/example_constants.hpp"
 #include "fbv/io/input_error.hpp"
 
 namespace fbv {

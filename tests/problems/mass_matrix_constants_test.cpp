@@ -1,12 +1,12 @@
-// Which form bounds lambda_min(H) on a box (src/constants/mass_matrix_constants.cpp): the
+// Which form bounds lambda_min(H) on a box (src/problems/mass_matrix_constants.cpp): the
 // second-order Taylor form for models of at most four coordinates, first-order above.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <filesystem>
 
-#include "fbv/constants/constants.hpp"
-#include "fbv/constants/matrix_eigen_objective.hpp"
+#include "fbv/problems/constant_problem.hpp"
+#include "fbv/problems/matrix_eigen_objective.hpp"
 #include "fbv/core/rounding.hpp"
 #include "fbv/model/robot_model.hpp"
 

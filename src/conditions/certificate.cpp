@@ -1,4 +1,4 @@
-#include "fbv/certify/certificate.hpp"
+#include "fbv/conditions/certificate.hpp"
 
 #include <openssl/evp.h>
 

@@ -1,11 +1,11 @@
-// The eigenvalue objectives' evaluation on boxes (include/fbv/constants/matrix_eigen_objective.hpp).
+// The eigenvalue objectives' evaluation on boxes (include/fbv/problems/matrix_eigen_objective.hpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <type_traits>
 #include <vector>
 
-#include "fbv/constants/matrix_eigen_objective.hpp"
+#include "fbv/problems/matrix_eigen_objective.hpp"
 #include "fbv/core/rounding.hpp"
 
 namespace fbv {

@@ -1,6 +1,6 @@
 // lambda_max_H and lambda_min_H: extreme eigenvalues of H(x) over the domain.
-#include "fbv/constants/constants.hpp"
-#include "fbv/constants/matrix_eigen_objective.hpp"
+#include "fbv/problems/constant_problem.hpp"
+#include "fbv/problems/matrix_eigen_objective.hpp"
 #include "fbv/dynamics/robot_quantities.hpp"
 
 namespace fbv {

@@ -3,8 +3,8 @@
 #include <stdexcept>
 
 #include "fbv/bnb/function_objective.hpp"
-#include "fbv/constants/constants.hpp"
-#include "fbv/constants/matrix_eigen_objective.hpp"
+#include "fbv/problems/constant_problem.hpp"
+#include "fbv/problems/matrix_eigen_objective.hpp"
 #include "fbv/dynamics/gravity_jacobian.hpp"
 #include "fbv/dynamics/robot_quantities.hpp"
 

@@ -1,4 +1,4 @@
-#include "fbv/constants/constants_json.hpp"
+#include "fbv/problems/constants_json.hpp"
 
 #include <optional>
 

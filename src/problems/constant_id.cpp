@@ -1,4 +1,4 @@
-#include "fbv/constants/constant_id.hpp"
+#include "fbv/problems/constant_id.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -1,4 +1,4 @@
-#include "fbv/bnb/maximize.hpp"
+#include "fbv/search/maximize.hpp"
 
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
@@ -17,18 +17,6 @@ namespace fbv::bnb {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
-
-const char* to_string(Status s) {
-  return s == Status::kGapReached ? "gap_reached" : "budget_exhausted";
-}
-
-double relative_gap(double lower, double upper) {
-  // An infinite end is no enclosure to stop on (inf/inf would be NaN, and max(0, NaN) is 0).
-  if (!std::isfinite(lower) || !std::isfinite(upper)) return kInf;
-  const double scale = std::max(std::fabs(lower), std::fabs(upper));
-  if (scale == 0.0) return 0.0;
-  return std::max(0.0, (upper - lower) / scale);
-}
 
 namespace {
 

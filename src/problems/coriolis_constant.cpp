@@ -4,7 +4,7 @@
 // where rho(Gamma_i) is the proven spectral-norm bound of the symmetric interval matrix Gamma_i
 // over the box. The lower bound is ||Gamma(x)[v, v]|| at a point x and a unit v found by a
 // fixed-point (tensor power) iteration, evaluated in interval arithmetic.
-#include "fbv/constants/constants.hpp"
+#include "fbv/problems/constant_problem.hpp"
 #include "fbv/dynamics/mass_matrix_derivatives.hpp"
 #include "fbv/linalg/symmetric_eigen_bounds.hpp"
 

@@ -16,7 +16,7 @@
 #include <utility>
 #include <vector>
 
-#include "fbv/certify/conditions.hpp"
+#include "fbv/conditions/conditions.hpp"
 
 namespace fbv {
 

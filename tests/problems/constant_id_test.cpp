@@ -1,4 +1,4 @@
-// The constants' table (include/fbv/constants/constant_id.hpp): one name per identifier, read
+// The constants' table (include/fbv/problems/constant_id.hpp): one name per identifier, read
 // back to the same identifier, and written to JSON as that name.
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <set>
 #include <string>
 
-#include "fbv/constants/constant_id.hpp"
+#include "fbv/problems/constant_id.hpp"
 
 namespace fbv {
 namespace {

@@ -23,7 +23,7 @@
 #include <utility>
 #include <vector>
 
-#include "fbv/bnb/maximize.hpp"
+#include "fbv/bnb/objective.hpp"
 #include "fbv/core/affine.hpp"
 #include "fbv/core/dual.hpp"
 #include "fbv/linalg/symmetric_eigen_bounds.hpp"

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "fbv/constants/constants.hpp"
+#include "fbv/problems/certified_constant.hpp"
 #include "fbv/gains/gains.hpp"
 
 namespace fbv {

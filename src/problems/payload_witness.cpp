@@ -3,7 +3,7 @@
 // payload, so it is evaluated on the models at each candidate payload and the best one is kept.
 #include <memory>
 
-#include "fbv/constants/constants.hpp"
+#include "fbv/problems/constant_problem.hpp"
 
 namespace fbv {
 namespace {
