@@ -46,7 +46,7 @@ S norm2(const S& a, const S& b) {
 }  // namespace
 
 const SuspensionFloor* floor_for(const RegionConstants& c, double xp_upper) {
-  const double needed = next_up(c.k_x + xp_upper);  // >= k_x + xp_upper in any rounding mode
+  const double needed = next_up(c.k_x() + xp_upper);  // >= k_x + xp_upper in any rounding mode
   for (const auto& f : c.floors)
     if (f.radius >= needed) return &f;
   return nullptr;
@@ -56,7 +56,7 @@ XiCoefficients xi_paper_coefficients(const RegionConstants& c) {
   RoundingScope rounding;
   const Interval a = c.alpha;
   XiCoefficients k;
-  k.h = c.lambda_max_H;
+  k.h = c.lambda_max_H();
   k.alpha = a.upper();
   k.q = (Interval(c.lambda_max_K) + a * Interval(c.lambda_max_B) - sqr(a) * Interval(c.lambda_min_H)).upper();
   k.m = c.m_tot_g;
@@ -67,7 +67,7 @@ XiCoefficients xi_paper_coefficients(const RegionConstants& c) {
 XiCoefficients xi_sound_coefficients(const RegionConstants& c) {
   RoundingScope rounding;
   XiCoefficients k = xi_paper_coefficients(c);
-  k.q = (Interval(k.q) + Interval(c.k_g)).upper();
+  k.q = (Interval(k.q) + Interval(c.k_g())).upper();
   k.m = k.G = 0;
   return k;
 }
@@ -85,7 +85,7 @@ template <class S>
 S psi(const RegionConstants& c, const NormsOf<S>& n) {
   const SuspensionFloor* f = floor_for(c, upper_of(n.xp));
   if (!f) return anything<S>();
-  const S a = alpha_of<S>(c), half(0.5), kg(c.k_g), lam(c.lambda_max_H);
+  const S a = alpha_of<S>(c), half(0.5), kg(c.k_g()), lam(c.lambda_max_H());
   const S xt = norm2(n.xp, n.xa), xd = norm2(n.vp, n.va);
   const S passive = S(f->K_s) - sq(a) * lam - kg + a * S(f->B_s);
   const S active = S(c.lambda_min_KPI) - sq(a) * lam - kg + a * S(c.lambda_min_KD);
@@ -121,11 +121,11 @@ template <class S>
 S ell(const RegionConstants& c, const NormsOf<S>& n) {
   const SuspensionFloor* f = floor_for(c, upper_of(n.xp));
   if (!f) return anything<S>();
-  const S a = alpha_of<S>(c), kg(c.k_g), lam(c.lambda_max_H), kk = S(c.k_K) * S(c.k_x);
+  const S a = alpha_of<S>(c), kg(c.k_g()), lam(c.lambda_max_H()), kk = S(c.k_K()) * S(c.k_x());
   const S xt = norm2(n.xp, n.xa), vsq = sq(n.vp) + sq(n.va);
   return passive_block(a * (S(f->K_s) - kg - kk), S(f->B_s) - a * lam, c.coupling(a), n.xp, n.vp) -
          a * (S(c.lambda_min_KPI) - kg) * sq(n.xa) - (S(c.lambda_min_KD) - a * lam) * sq(n.va) +
-         a * S(c.k_C) * xt * vsq + S(0.5) * (S(c.k_K) + a * S(c.k_B)) * sq(n.xp) * n.vp;
+         a * S(c.k_C) * xt * vsq + S(0.5) * (S(c.k_K()) + a * S(c.k_B)) * sq(n.xp) * n.vp;
 }
 
 template double xi<double>(const XiCoefficients&, const Norms&);
@@ -142,8 +142,8 @@ template Interval ell<Interval>(const RegionConstants&, const NormBox&);
 OriginBall origin_ball(const RegionConstants& c) {
   RoundingScope rounding;
   OriginBall best;
-  const Interval a = c.alpha, lam(c.lambda_max_H), kg(c.k_g), kk = Interval(c.k_K) * Interval(c.k_x);
-  const Interval kappa = a * Interval(c.k_C) + Interval(0.5) * (Interval(c.k_K) + a * Interval(c.k_B));
+  const Interval a = c.alpha, lam(c.lambda_max_H()), kg(c.k_g()), kk = Interval(c.k_K()) * Interval(c.k_x());
+  const Interval kappa = a * Interval(c.k_C) + Interval(0.5) * (Interval(c.k_K()) + a * Interval(c.k_B));
   const Interval cross = c.coupling(a);
   for (const auto& f : c.floors) {
     const Interval p11 = a * (Interval(f.K_s) - kg - kk), p22 = Interval(f.B_s) - a * lam;
@@ -154,7 +154,7 @@ OriginBall origin_ball(const RegionConstants& c) {
     double r = (mu / kappa).lower();
     // The floor must hold on the whole ball: ||x~_p|| <= r < f.radius - k_x (the domain's faces
     // are checked apart).
-    r = std::fmin(r, (Interval(f.radius) - Interval(c.k_x)).lower());
+    r = std::fmin(r, (Interval(f.radius) - Interval(c.k_x())).lower());
     if (r > best.radius) best = {mu.lower(), kappa.upper(), r};
   }
   return best;
@@ -200,7 +200,7 @@ SearchBox make_box(const RegionConstants& c, const std::array<bool, 4>& free, bo
   box.extent[kXp] = c.passive_reach;
   box.face[kXp] = Limit::kPassiveDomain;
   double reference = free[kXp] ? sub({Interval(c.passive_reach), 0.0, 0.0, 0.0}).upper() : 0.0;
-  const Interval q_active = sound ? Interval(c.lambda_min_KPI) - sqr(a) * Interval(c.lambda_max_H) - Interval(c.k_g) +
+  const Interval q_active = sound ? Interval(c.lambda_min_KPI) - sqr(a) * Interval(c.lambda_max_H()) - Interval(c.k_g()) +
                                         a * Interval(c.lambda_min_KD)
                                   : sqr(a) * Interval(k.h) + Interval(k.q);
   if (std::isfinite(c.active_reach)) {
@@ -211,14 +211,14 @@ SearchBox make_box(const RegionConstants& c, const std::array<bool, 4>& free, bo
     // reference (or, in a slice without x~_p, where l's positive cubic term can win).
     double end = 1.0;
     if (reference > 0 && q_active.lower() > 0) end = sqrt(Interval(2.0 * reference) / q_active).upper();
-    if (!free[kXp]) end = std::fmax(end, 4.0 * std::fabs((c.lambda_min_KD - a.lower() * c.lambda_max_H) /
+    if (!free[kXp]) end = std::fmax(end, 4.0 * std::fabs((c.lambda_min_KD - a.lower() * c.lambda_max_H()) /
                                                      std::fmax(a.lower() * c.k_C, 1e-12)));
     box.extent[kXa] = end;
     box.face[kXa] = Limit::kSearchBox;
   }
   if (free[kXa]) reference = std::fmax(reference, sub({0.0, Interval(box.extent[kXa]), 0.0, 0.0}).upper());
   const double x_far = norm2(Interval(free[kXp] ? box.extent[kXp] : 0.0), Interval(free[kXa] ? box.extent[kXa] : 0.0)).upper();
-  const double curvature = sound ? c.lambda_min_H : c.lambda_max_H;
+  const double curvature = sound ? c.lambda_min_H : c.lambda_max_H();
   double v = sound ? (a * Interval(x_far)).upper() : 0.0;
   v = curvature > 0 ? (Interval(v) + sqrt(Interval(2.0 * std::fmax(reference, 1e-300)) / Interval(curvature))).upper()
                     : 1e3;
@@ -333,7 +333,7 @@ double inner_level(const RegionConstants& c, const OriginBall& ball) {
   RoundingScope rounding;
   const double radius = std::fmin(ball.radius, std::fmin(c.passive_reach, c.active_reach));
   if (!(radius > 0) || !(c.lambda_min_H > 0)) return 0.0;
-  const Interval a = c.alpha, h(c.lambda_max_H), kg(c.k_g), lam(c.lambda_min_H);
+  const Interval a = c.alpha, h(c.lambda_max_H()), kg(c.k_g()), lam(c.lambda_min_H);
   Interval q = Interval(c.lambda_min_KPI) - sqr(a) * h - kg + a * Interval(c.lambda_min_KD);
   for (const auto& f : c.floors) q = min(q, Interval(f.K_s) - sqr(a) * h - kg + a * Interval(f.B_s));
   if (!(q.lower() > 0)) return 0.0;
@@ -494,17 +494,12 @@ RegionConstants region_constants(const RobotModel& robot, const Gains& gains, co
     RoundingScope rounding;
     using enum ConstantId;
     auto up = [&](ConstantId id) { return report.get(id).upper; };
+    c.conditions = condition_constants(report);
     c.alpha = alpha;
-    c.lambda_max_H = up(kLambdaMaxH);
     c.lambda_min_H = report.get(kLambdaMinH).lower;
     c.max_norm_g = up(kMaxNormG);
-    c.k_g = up(kKg);
     c.k_C = up(kKC);
-    c.k_K = up(kKK);
     c.k_B = up(kKB);
-    c.k_x = std::fmax(up(kKx), 0.0);
-    c.skew_K = up(kMaxSkewKs);
-    c.skew_B = up(kMaxSkewBs);
     const Interval kpi = eigen_range(gains.K_P - gains.K_I / alpha), kd = eigen_range(gains.K_D),
                    ki = eigen_range(gains.K_I);
     c.lambda_max_K = std::fmax(up(kMaxLambdaMaxKs), kpi.upper());
@@ -524,9 +519,9 @@ RegionConstants region_constants(const RobotModel& robot, const Gains& gains, co
   }
   // Floors: the constants' own ball ||x_p|| <= k_x, then balls reaching the passive domain's edge.
   using enum ConstantId;
-  c.floors.push_back({c.k_x, report.get(kMinLambdaMinKs).lower, report.get(kMinLambdaMinBs).lower});
+  c.floors.push_back({c.k_x(), report.get(kMinLambdaMinKs).lower, report.get(kMinLambdaMinBs).lower});
   for (int j = 1; j <= floor_count; ++j) {
-    const double radius = next_up(next_up(c.k_x + (j == floor_count ? c.passive_reach : c.passive_reach * j / floor_count)));
+    const double radius = next_up(next_up(c.k_x() + (j == floor_count ? c.passive_reach : c.passive_reach * j / floor_count)));
     const double K = certify_constant(robot, kMinLambdaMinKs, constants_options, radius).lower;
     const double B = certify_constant(robot, kMinLambdaMinBs, constants_options, radius).lower;
     c.floors.push_back({radius, std::fmin(K, c.floors.back().K_s), std::fmin(B, c.floors.back().B_s)});
@@ -541,9 +536,9 @@ RegionResult compute_region(const RobotModel& robot, const Gains& gains, const I
   r.model = robot.model_file.string();
   r.gains = gains.file.string();
   r.n_passive = robot.n_passive;
-  const ConditionConstants cc = condition_constants(report);
-  r.verdict = verdict_of(evaluate_conditions(cc, gains, alpha));
   r.constants = region_constants(robot, gains, alpha, report, constants_options);
+  const ConditionConstants& cc = r.constants.conditions;
+  r.verdict = verdict_of(evaluate_conditions(cc, gains, alpha));
   r.xi_paper = xi_paper_coefficients(r.constants);
   r.xi_sound = xi_sound_coefficients(r.constants);
   r.origin = origin_ball(r.constants);

@@ -33,7 +33,7 @@ nlohmann::json constants_json(const RegionConstants& c) {
   nlohmann::json floors = nlohmann::json::array();
   for (const auto& f : c.floors) floors.push_back({{"radius", f.radius}, {"min_lambda_min_K_s", f.K_s}, {"min_lambda_min_B_s", f.B_s}});
   return {{"alpha", {c.alpha.lower(), c.alpha.upper()}},
-          {"lambda_max_H", c.lambda_max_H},
+          {"lambda_max_H", c.lambda_max_H()},
           {"lambda_min_H", c.lambda_min_H},
           {"lambda_max_K", c.lambda_max_K},
           {"lambda_max_B", c.lambda_max_B},
@@ -43,13 +43,13 @@ nlohmann::json constants_json(const RegionConstants& c) {
           {"lambda_max_K_I", c.lambda_max_KI},
           {"m_tot_g", c.m_tot_g},
           {"max_norm_g", c.max_norm_g},
-          {"k_g", c.k_g},
+          {"k_g", c.k_g()},
           {"k_C", c.k_C},
-          {"k_K", c.k_K},
+          {"k_K", c.k_K()},
           {"k_B", c.k_B},
-          {"k_x", c.k_x},
-          {"max_skew_K_s", c.skew_K},
-          {"max_skew_B_s", c.skew_B},
+          {"k_x", c.k_x()},
+          {"max_skew_K_s", c.skew_K()},
+          {"max_skew_B_s", c.skew_B()},
           {"suspension_floors", floors},
           {"passive_reach", c.passive_reach},
           {"active_reach", std::isfinite(c.active_reach) ? nlohmann::json(c.active_reach) : nlohmann::json("unbounded")}};
@@ -57,7 +57,8 @@ nlohmann::json constants_json(const RegionConstants& c) {
 
 // JSON writes infinities (and NaN) as null: read back as +inf, the only non-finite value a
 // region's numbers take (an unbounded level or reach).
-double number(const nlohmann::json& x) { return x.is_null() ? std::numeric_limits<double>::infinity() : x.get<double>(); }
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+double number(const nlohmann::json& x) { return x.is_null() ? kInfinity : x.get<double>(); }
 
 Verdict verdict_from(const std::string& text) {
   for (Verdict v : {Verdict::kCertified, Verdict::kNotCertified, Verdict::kInconclusive})
@@ -91,10 +92,14 @@ LevelResult level_from(const nlohmann::json& l) {
   return r;
 }
 
+// The file records the side of each enclosure the region estimate uses (constants_json); read
+// back, an enclosure is what that side proves.
+Interval at_most(double upper) { return Interval::raw(-kInfinity, upper); }
+
 RegionConstants constants_from(const nlohmann::json& j) {
   RegionConstants c;
   c.alpha = Interval(number(j.at("alpha").at(0)), number(j.at("alpha").at(1)));
-  c.lambda_max_H = number(j.at("lambda_max_H"));
+  c.conditions.lambda_max_H = at_most(number(j.at("lambda_max_H")));
   c.lambda_min_H = number(j.at("lambda_min_H"));
   c.lambda_max_K = number(j.at("lambda_max_K"));
   c.lambda_max_B = number(j.at("lambda_max_B"));
@@ -104,15 +109,19 @@ RegionConstants constants_from(const nlohmann::json& j) {
   c.lambda_max_KI = number(j.at("lambda_max_K_I"));
   c.m_tot_g = number(j.at("m_tot_g"));
   c.max_norm_g = number(j.at("max_norm_g"));
-  c.k_g = number(j.at("k_g"));
+  c.conditions.k_g = at_most(number(j.at("k_g")));
   c.k_C = number(j.at("k_C"));
-  c.k_K = number(j.at("k_K"));
+  c.conditions.k_K = at_most(number(j.at("k_K")));
   c.k_B = number(j.at("k_B"));
-  c.k_x = number(j.at("k_x"));
-  c.skew_K = number(j.at("max_skew_K_s"));
-  c.skew_B = number(j.at("max_skew_B_s"));
+  c.conditions.k_x = at_most(number(j.at("k_x")));
+  c.conditions.skew_K = at_most(number(j.at("max_skew_K_s")));
+  c.conditions.skew_B = at_most(number(j.at("max_skew_B_s")));
   for (const auto& f : j.at("suspension_floors"))
     c.floors.push_back({number(f.at("radius")), number(f.at("min_lambda_min_K_s")), number(f.at("min_lambda_min_B_s"))});
+  if (!c.floors.empty()) {  // the first floor is over the ball of k_x: the minima (48)-(50) use
+    c.conditions.K_min = Interval::raw(c.floors.front().K_s, kInfinity);
+    c.conditions.B_min = Interval::raw(c.floors.front().B_s, kInfinity);
+  }
   c.passive_reach = number(j.at("passive_reach"));
   const auto& active = j.at("active_reach");
   c.active_reach = active.is_number() ? active.get<double>() : std::numeric_limits<double>::infinity();

@@ -22,12 +22,12 @@ namespace {
 RegionConstants toy_constants() {
   RegionConstants c;
   c.alpha = Interval(0.5);
-  c.lambda_max_H = 2, c.lambda_min_H = 0.5;
+  c.conditions.lambda_max_H = Interval(2), c.lambda_min_H = 0.5;
   c.lambda_max_K = 60, c.lambda_max_B = 30;
   c.lambda_min_KPI = 20, c.lambda_min_KD = 10;
   c.lambda_min_KI = 5, c.lambda_max_KI = 5;
   c.m_tot_g = 10, c.max_norm_g = 3;
-  c.k_g = 2, c.k_C = 20, c.k_K = 5, c.k_B = 2, c.k_x = 0.1;
+  c.conditions.k_g = Interval(2), c.k_C = 20, c.conditions.k_K = Interval(5), c.k_B = 2, c.conditions.k_x = Interval(0.1);
   c.floors = {{0.1, 50, 20}, {0.6, 40, 15}, {1.2, 30, 10}};
   c.passive_reach = 1.0;
   c.active_reach = 1.5;
@@ -41,12 +41,12 @@ RegionConstants toy_constants() {
 RegionConstants stiff_base_constants() {
   RegionConstants c;
   c.alpha = Interval(0.5);
-  c.lambda_max_H = 26.44, c.lambda_min_H = 5e-4;
+  c.conditions.lambda_max_H = Interval(26.44), c.lambda_min_H = 5e-4;
   c.lambda_max_K = 6150, c.lambda_max_B = 1845;
   c.lambda_min_KPI = 35, c.lambda_min_KD = 16;
   c.lambda_min_KI = 25, c.lambda_max_KI = 25;
   c.m_tot_g = 258.7, c.max_norm_g = 10.3;
-  c.k_g = 13.04, c.k_C = 2.347, c.k_K = 266.0, c.k_B = 118.2, c.k_x = 0.0696;
+  c.conditions.k_g = Interval(13.04), c.k_C = 2.347, c.conditions.k_K = Interval(266.0), c.k_B = 118.2, c.conditions.k_x = Interval(0.0696);
   c.floors = {{0.0696, 129.5, 40.57}, {0.085, 128.7, 40.49}, {0.1001, 127.7, 40.39}};
   c.passive_reach = 0.0304;
   c.active_reach = 1.5707;
@@ -57,7 +57,7 @@ RegionConstants stiff_base_constants() {
 // with xd = alpha x~, where its velocity term vanishes.
 double psi_passive_coefficient(const RegionConstants& c, const SuspensionFloor& f) {
   const double a = c.alpha.midpoint();
-  return f.K_s - a * a * c.lambda_max_H - c.k_g + a * f.B_s;
+  return f.K_s - a * a * c.lambda_max_H() - c.k_g() + a * f.B_s;
 }
 
 RegionOptions fast() {
@@ -184,7 +184,7 @@ TEST(Region, InnerLevelKeepsTheSublevelSetInTheOriginBall) {
   for (const RegionConstants& c : {toy_constants(), stiff_base_constants()}) {
     const OriginBall ball = origin_ball(c);
     const double inner = inner_level(c, ball), a = c.alpha.midpoint();
-    double q = c.lambda_min_KPI - a * a * c.lambda_max_H - c.k_g + a * c.lambda_min_KD;
+    double q = c.lambda_min_KPI - a * a * c.lambda_max_H() - c.k_g() + a * c.lambda_min_KD;
     for (const auto& f : c.floors) q = std::fmin(q, psi_passive_coefficient(c, f));
     const double lam = c.lambda_min_H, t = q + lam * a * a + lam;
     const double exact_lambda_min = t / 2 - std::sqrt(t * t / 4 - q * lam);

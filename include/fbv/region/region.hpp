@@ -7,6 +7,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <limits>
 #include <optional>
 #include <string>
@@ -31,22 +32,30 @@ struct SuspensionFloor {
   double radius = 0, K_s = 0, B_s = 0;
 };
 
-// The certified numbers, each on its conservative side (upper bounds of suprema, lower bounds
-// of infima); alpha is the gains' enclosure.
+// The certified numbers the region estimate uses: the enclosures of the conditions' constants,
+// and the region's own on their conservative side (upper bounds of suprema, lower bounds of
+// infima); alpha is the gains' enclosure. The estimate reads the upper ends of the conditions'
+// suprema (the accessors): xi, psi and ell grow with each.
 struct RegionConstants {
+  ConditionConstants conditions;
   Interval alpha;
-  double lambda_max_H = 0, lambda_min_H = 0;
+  double lambda_min_H = 0;
   double lambda_max_K = 0;  // max(max lambda_max(K_s), lambda_max(K_P - K_I/alpha))
   double lambda_max_B = 0;  // max(max lambda_max(B_s), lambda_max(K_D))
   double lambda_min_KPI = 0, lambda_min_KD = 0;  // lambda_min(K_P - K_I/alpha), lambda_min(K_D)
   double lambda_min_KI = 0, lambda_max_KI = 0;
   double m_tot_g = 0;     // m_tot |g| (57)
   double max_norm_g = 0;  // max over D of ||g(x)|| >= max ||g(x_d)||
-  double k_g = 0, k_C = 0, k_K = 0, k_B = 0, k_x = 0;
-  double skew_K = 0, skew_B = 0;  // max ||skew part|| of K_s, B_s
+  double k_C = 0, k_B = 0;
+  double lambda_max_H() const { return conditions.lambda_max_H.upper(); }
+  double k_g() const { return conditions.k_g.upper(); }
+  double k_K() const { return conditions.k_K.upper(); }
+  double k_x() const { return std::fmax(conditions.k_x.upper(), 0.0); }  // a norm: no proven equilibrium gives -inf
+  double skew_K() const { return conditions.skew_K.upper(); }  // max ||skew part|| of K_s, B_s
+  double skew_B() const { return conditions.skew_B.upper(); }
   template <class S>
   S coupling(const S& a) const {  // suspension_coupling
-    return suspension_coupling(S(k_K), S(k_x), S(skew_K), S(skew_B), a);
+    return suspension_coupling(S(k_K()), S(k_x()), S(skew_K()), S(skew_B()), a);
   }
   std::vector<SuspensionFloor> floors;  // increasing radius, the first >= k_x
   // The largest ||x~_p|| keeping x_p* + x~_p in the passive box (min half-width - k_x), and the
