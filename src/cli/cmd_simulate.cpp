@@ -7,6 +7,7 @@
 // its initial value and every trajectory must converge (fbv/simulate/region_check.hpp).
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <cstdint>
 #include <iostream>
@@ -54,22 +55,6 @@ Run run(const RobotModel& robot, const MujocoModel& mujoco, const PidController&
   return r;
 }
 
-double mean_of(const std::vector<StepResponse>& joints, double StepResponse::*field) {
-  double sum = 0;
-  for (const auto& j : joints) sum += j.*field;
-  return joints.empty() ? std::nan("") : sum / joints.size();
-}
-
-// Mean settling time of a move's joints; NaN if one of them did not settle.
-double mean_settling(const std::vector<StepResponse>& joints) {
-  double sum = 0;
-  for (const auto& j : joints) {
-    if (!j.settling_time) return std::nan("");
-    sum += *j.settling_time;
-  }
-  return joints.empty() ? std::nan("") : sum / joints.size();
-}
-
 std::string number(double v, int precision) { return std::isnan(v) ? "-" : fmt::format("{:.{}f}", v, precision); }
 
 std::string table_header(const RobotModel& robot) {
@@ -106,8 +91,8 @@ void print_summary(const RobotModel& robot, const SimulateArgs& a, const PidCont
   if (a.verbose)
     for (std::size_t k = 0; k < r.results.size(); ++k) {
       const auto& m = r.results[k];
-      std::cout << table_row(fmt::format("move {}", k + 1), mean_of(m.joints, &StepResponse::rms_error),
-                             mean_settling(m.joints), mean_of(m.joints, &StepResponse::overshoot_percent),
+      const MoveMeans means = move_means(m);
+      std::cout << table_row(fmt::format("move {}", k + 1), means.rms_error, means.settling_time, means.overshoot_percent,
                              m.peak_passive)
                 << "  target" << joint_values(robot, scenarios[k].target, np) << (m.diverged ? "  DIVERGED" : "")
                 << (m.left_domain ? "  (left D)" : "") << "\n";
@@ -131,22 +116,17 @@ void write_figures(const RobotModel& robot, const SimulateArgs& a, const std::ve
 // Halving the step: the metrics must change by less than kStepConvergenceTolerance.
 bool print_step_check(const RobotModel& robot, const SimulateArgs& a, const Run& coarse, const Run& fine,
                       nlohmann::json* json) {
-  bool converged = true;
-  if (!json)
+  const std::vector<MetricChange> changes = metric_changes(robot, coarse.summary, fine.summary);
+  if (json) {
+    add_step_check_json(*json, changes);
+  } else {
     std::cout << fmt::format("\nstep convergence: {:g} s against {:g} s (must change by < {:g}%)\n", a.time_step,
                              a.time_step / 2, 100 * kStepConvergenceTolerance);
-  for (const auto& c : metric_changes(robot, coarse.summary, fine.summary)) {
-    const bool ok = c.relative_change < kStepConvergenceTolerance;
-    converged = converged && ok;
-    if (json)
-      (*json)["step_check"].push_back(
-          {{"metric", c.name}, {"coarse", c.coarse}, {"fine", c.fine}, {"relative_change", c.relative_change}, {"ok", ok}});
-    else
+    for (const auto& c : changes)
       std::cout << fmt::format("  {:<22} {:>12.6g} {:>12.6g}  change {:>9.4f}%  {}\n", c.name, c.coarse, c.fine,
-                               100 * c.relative_change, ok ? "ok" : "TOO LARGE");
+                               100 * c.relative_change, c.converged() ? "ok" : "TOO LARGE");
   }
-  if (json) (*json)["step_check_passed"] = converged;
-  return converged;
+  return std::all_of(changes.begin(), changes.end(), [](const MetricChange& c) { return c.converged(); });
 }
 
 int simulate_command(const SimulateArgs& a) {

@@ -158,6 +158,21 @@ ExperimentSummary summarize(const RobotModel& robot, const std::vector<ScenarioR
 
 namespace fbv {
 
+MoveMeans move_means(const ScenarioResult& move) {
+  const double nan = std::nan("");
+  if (move.joints.empty()) return {nan, nan, nan};
+  double rms = 0, settling = 0, overshoot = 0;
+  bool settled = true;
+  for (const auto& j : move.joints) {
+    rms += j.rms_error;
+    overshoot += j.overshoot_percent;
+    if (j.settling_time) settling += *j.settling_time;
+    else settled = false;
+  }
+  const auto n = static_cast<double>(move.joints.size());
+  return {rms / n, settled ? settling / n : nan, overshoot / n};
+}
+
 std::vector<MetricChange> metric_changes(const RobotModel& robot, const ExperimentSummary& coarse,
                                          const ExperimentSummary& fine) {
   std::vector<MetricChange> changes;

@@ -26,6 +26,19 @@ nlohmann::json summary_json(const RobotModel& robot, const ExperimentSummary& s)
 
 }  // namespace
 
+void add_step_check_json(nlohmann::json& j, const std::vector<MetricChange>& changes) {
+  bool converged = true;
+  for (const auto& c : changes) {
+    converged = converged && c.converged();
+    j["step_check"].push_back({{"metric", c.name},
+                               {"coarse", c.coarse},
+                               {"fine", c.fine},
+                               {"relative_change", c.relative_change},
+                               {"ok", c.converged()}});
+  }
+  j["step_check_passed"] = converged;
+}
+
 nlohmann::json experiment_json(const RobotModel& robot, const ExperimentSettings& settings, const PidController& controller,
                                const std::vector<Scenario>& scenarios, const std::vector<ScenarioResult>& results,
                                const ExperimentSummary& summary) {

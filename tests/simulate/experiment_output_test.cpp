@@ -73,5 +73,14 @@ TEST(ExperimentOutput, AMissingCsvFolderIsBadInputNamingIt) {
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "missing"));
 }
 
+TEST(ExperimentOutput, StepCheckFailsWhenOneMetricMovesTooMuch) {
+  nlohmann::json j;
+  add_step_check_json(j, {{"RMS error", 1.0, 1.0, 0.0}, {"settling time", 2.0, 1.0, 1.0}});
+  ASSERT_EQ(j["step_check"].size(), 2u);
+  EXPECT_TRUE(j["step_check"][0]["ok"].get<bool>());
+  EXPECT_FALSE(j["step_check"][1]["ok"].get<bool>());
+  EXPECT_FALSE(j["step_check_passed"].get<bool>());
+}
+
 }  // namespace
 }  // namespace fbv::test

@@ -80,6 +80,13 @@ struct ExperimentSummary {
 
 ExperimentSummary summarize(const RobotModel& robot, const std::vector<ScenarioResult>& results);
 
+// One move's means over its active joints (a row of `simulate --verbose`); the settling time is
+// NaN when one of them did not settle.
+struct MoveMeans {
+  double rms_error = 0, settling_time = 0, overshoot_percent = 0;
+};
+MoveMeans move_means(const ScenarioResult& move);
+
 }  // namespace fbv
 
 namespace fbv {
@@ -88,12 +95,13 @@ namespace fbv {
 // changes the metrics by < 1%". The change is relative to max(|fine|, floor): overshoot has a
 // floor of 1 percentage point (0.004% against 0.005% is no change worth a verdict), the others
 // a floor far below any value they take.
+inline constexpr double kStepConvergenceTolerance = 0.01;
 struct MetricChange {
   std::string name;
   double coarse = 0, fine = 0, relative_change = 0;
+  bool converged() const { return relative_change < kStepConvergenceTolerance; }
 };
 std::vector<MetricChange> metric_changes(const RobotModel& robot, const ExperimentSummary& coarse,
                                          const ExperimentSummary& fine);
-inline constexpr double kStepConvergenceTolerance = 0.01;
 
 }  // namespace fbv

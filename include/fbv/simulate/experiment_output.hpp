@@ -25,6 +25,10 @@ nlohmann::json experiment_json(const RobotModel& robot, const ExperimentSettings
                                const std::vector<Scenario>& scenarios, const std::vector<ScenarioResult>& results,
                                const ExperimentSummary& summary);
 
+// The step convergence check (--check-step): `step_check`, one entry per metric, and
+// `step_check_passed`, added to `j`.
+void add_step_check_json(nlohmann::json& j, const std::vector<MetricChange>& changes);
+
 // `folder`/move-NN.csv, one row per kept state: t, every coordinate, its error (active: x - x_d;
 // passive: x - x_p* at the target) and a^ per active joint.
 void write_move_csvs(const RobotModel& robot, const std::filesystem::path& folder, const std::vector<Scenario>& scenarios,
