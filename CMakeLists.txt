@@ -63,7 +63,12 @@ find_library(TINYXML_LIBRARY tinyxml REQUIRED)
 # Lowest first; each layer names the layers it uses (the ones below those come with them).
 # core, io and checker are the trusted part with the certificate's format (docs/architecture.md).
 fbv_layer(core LINK Eigen3::Eigen Boost::headers)
-target_include_directories(fbv_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_include_directories(fbv_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# The build sets the FP flags project-wide; a consumer of the installed package compiles the core's
+# inline interval code itself, so it gets them from the target.
+target_compile_options(fbv_core INTERFACE "$<INSTALL_INTERFACE:${FBV_FP_FLAGS}>")
 fbv_layer(io DEPENDS core LINK fmt::fmt nlohmann_json::nlohmann_json)
 fbv_layer(linalg DEPENDS core)
 fbv_layer(model DEPENDS io linalg LINK yaml-cpp ${urdfdom_LIBRARIES} ${TINYXML_LIBRARY} fmt::fmt)
@@ -79,11 +84,13 @@ fbv_layer(certify DEPENDS conditions constants)
 fbv_layer(checker DEPENDS conditions LINK ${FBV_MPFI_LIBRARIES})
 fbv_layer(region DEPENDS certify)
 fbv_layer(report DEPENDS region)
-fbv_layer(simulate DEPENDS region report LINK mujoco::mujoco TBB::tbb)
+# Not exported: a consumer would have to repeat the repair of mujoco::mujoco's include dirs above.
+fbv_layer(simulate NOT_EXPORTED DEPENDS region report LINK mujoco::mujoco TBB::tbb)
 fbv_layer(cli PROGRAM fbverify DEPENDS checker simulate LINK CLI11::CLI11)
 target_include_directories(fbverify PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 fbv_write_layer_table(${CMAKE_CURRENT_BINARY_DIR}/layers.txt)
 fbv_write_link_closure(fbv_checker ${CMAKE_CURRENT_BINARY_DIR}/checker-links.txt)
+include(Install)
 # Everything but the command line, for the tests, fuzzers and benchmarks.
 add_library(fbv INTERFACE)
 target_link_libraries(fbv INTERFACE fbv_checker fbv_simulate)

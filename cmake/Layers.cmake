@@ -4,11 +4,16 @@
 # (cmake/check_layers.cmake, the ctest Layers.IncludesFollowTheLayers): a file of a layer includes
 # the headers of its own layer and of the layers below it, nothing above or beside.
 
+include(GNUInstallDirs)
+
 set_property(GLOBAL PROPERTY FBV_LAYER_TABLE "")
 
-# PROGRAM EXE makes the layer the executable EXE instead of a library (the command line).
+# PROGRAM EXE makes the layer the executable EXE instead of a library (the command line), installed
+# to bin/. A library layer is installed with its headers (include/fbv/NAME/) into the export set
+# fbverifyTargets as fbverify::NAME (cmake/fbverifyConfig.cmake.in), unless NOT_EXPORTED: a layer
+# whose dependencies the package's consumers could not find the same way (docs/install.md).
 function(fbv_layer name)
-  cmake_parse_arguments(LAYER "" "PROGRAM" "DEPENDS;LINK" ${ARGN})
+  cmake_parse_arguments(LAYER "NOT_EXPORTED" "PROGRAM" "DEPENDS;LINK" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${name}/*.cpp)
   if(LAYER_PROGRAM)
     add_executable(${LAYER_PROGRAM} ${sources})
@@ -36,6 +41,15 @@ function(fbv_layer name)
     set(target ${LAYER_PROGRAM})
   endif()
   target_link_libraries(${target} ${scope} ${links} ${LAYER_LINK})
+  if(LAYER_PROGRAM)
+    install(TARGETS ${LAYER_PROGRAM} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  elseif(NOT LAYER_NOT_EXPORTED)
+    set_target_properties(${target} PROPERTIES EXPORT_NAME ${name})
+    install(TARGETS ${target} EXPORT fbverifyTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+    if(IS_DIRECTORY ${PROJECT_SOURCE_DIR}/include/fbv/${name})
+      install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/fbv/${name} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/fbv)
+    endif()
+  endif()
   list(REMOVE_DUPLICATES below)
   set_property(GLOBAL PROPERTY FBV_LAYER_${name}_BELOW ${below})
   string(REPLACE ";" "," below_text "${below}")

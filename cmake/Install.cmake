@@ -1,0 +1,23 @@
+# What `cmake --install` adds to the layers fbv_layer installs (cmake/Layers.cmake): the headers
+# outside a layer's folder, the CMake package fbverify, the shipped models and the docs
+# (docs/install.md).
+include(CMakePackageConfigHelpers)
+
+file(GLOB FBV_LOOSE_HEADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/fbv/*.hpp)
+install(FILES ${FBV_LOOSE_HEADERS} ${PROJECT_BINARY_DIR}/generated/fbv/version.hpp
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/fbv)
+
+set(FBV_PACKAGE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/fbverify)
+install(EXPORT fbverifyTargets NAMESPACE fbverify:: DESTINATION ${FBV_PACKAGE_DIR})
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/fbverifyConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/fbverifyConfig.cmake INSTALL_DESTINATION ${FBV_PACKAGE_DIR})
+# 0.x: a new minor version may change the API.
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/fbverifyConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/fbverifyConfig.cmake ${PROJECT_BINARY_DIR}/fbverifyConfigVersion.cmake
+        DESTINATION ${FBV_PACKAGE_DIR})
+
+# The gains files name their model, and the models their URDF, relative to their own folder: the
+# folders are copied whole.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/models ${PROJECT_SOURCE_DIR}/docs DESTINATION ${CMAKE_INSTALL_DATADIR}/fbverify)
+
