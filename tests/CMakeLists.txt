@@ -81,3 +81,11 @@ if(TARGET region_tests)
   add_dependencies(region_tests fbverify)
   target_compile_definitions(region_tests PRIVATE FBV_BINARY="$<TARGET_FILE:fbverify>")
 endif()
+
+# The installed tree is usable: a project outside the tree finds the package and links the core,
+# and the installed binary certifies a shipped model from share/fbverify/ (docs/install.md): the
+# planar tuned gains, the fastest shipped file that certifies (about 3 s at proofs.sh's budget).
+add_test(NAME Install.ConsumerFindsThePackage COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+         -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-check
+         -DCXX_COMPILER=${CMAKE_CXX_COMPILER} -DGAINS=planar/gains-paper-tuned.yaml -DBOXES=5000
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
