@@ -54,6 +54,18 @@ foreach(dir IN LISTS mujoco_includes)
 endforeach()
 set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${mujoco_existing_includes}")
 
+# The commit `fbverify --version` names, read when CMake configures (so a commit made since shows
+# after the next configure); "unknown" outside a git checkout of this tree, e.g. from a tarball.
+set(FBV_COMMIT unknown)
+find_package(Git QUIET)
+if(GIT_FOUND AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/.git)
+  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty --abbrev=12
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR} RESULT_VARIABLE git_status
+    OUTPUT_VARIABLE git_commit OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  if(git_status EQUAL 0)
+    set(FBV_COMMIT ${git_commit})
+  endif()
+endif()
 configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/fbv/version.hpp @ONLY)
 
 # The trusted core: interval type, rigorous elementary functions. Kept as its own library so

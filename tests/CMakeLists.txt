@@ -89,3 +89,10 @@ add_test(NAME Install.ConsumerFindsThePackage COMMAND ${CMAKE_COMMAND} -DBUILD_D
          -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-check
          -DCXX_COMPILER=${CMAKE_CXX_COMPILER} -DGAINS=planar/gains-paper-tuned.yaml -DBOXES=5000
          -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
+
+# `fbverify --version` names the version and the commit CMake configured from.
+add_test(NAME Version.NamesTheCommit COMMAND fbverify --version)
+string(REPLACE "." "\\." version_pattern "fbverify ${PROJECT_VERSION} (commit ${FBV_COMMIT})")
+string(REPLACE "(" "\\(" version_pattern "${version_pattern}")
+string(REPLACE ")" "\\)" version_pattern "${version_pattern}")
+set_tests_properties(Version.NamesTheCommit PROPERTIES PASS_REGULAR_EXPRESSION "^${version_pattern}\n$")

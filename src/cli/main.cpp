@@ -11,7 +11,7 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"fbverify: certified PID gains for manipulators on flexible, suspended bases"};
-  app.set_version_flag("--version", std::string("fbverify ") + fbv::kVersion);
+  app.set_version_flag("--version", std::string("fbverify ") + fbv::kVersion + " (commit " + fbv::kCommit + ")");
   app.require_subcommand(0, 1);
   fbv::cli::register_commands(app);
   try {
