@@ -21,3 +21,12 @@ install(FILES ${PROJECT_BINARY_DIR}/fbverifyConfig.cmake ${PROJECT_BINARY_DIR}/f
 # folders are copied whole.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/models ${PROJECT_SOURCE_DIR}/docs DESTINATION ${CMAKE_INSTALL_DATADIR}/fbverify)
 
+# The man page, from the built program's own help (cmake/man_page.cmake).
+set(FBV_MAN_PAGE ${PROJECT_BINARY_DIR}/fbverify.1)
+add_custom_command(OUTPUT ${FBV_MAN_PAGE}
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:fbverify> -DVERSION=${PROJECT_VERSION} -DOUTPUT=${FBV_MAN_PAGE}
+          -P ${PROJECT_SOURCE_DIR}/cmake/man_page.cmake
+  DEPENDS fbverify ${PROJECT_SOURCE_DIR}/cmake/man_page.cmake
+  COMMENT "Writing the man page fbverify.1 from fbverify --help")
+add_custom_target(fbv_man_page ALL DEPENDS ${FBV_MAN_PAGE})
+install(FILES ${FBV_MAN_PAGE} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
