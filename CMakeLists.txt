@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.25)
-project(fbverify VERSION 0.2.0 LANGUAGES CXX)
+project(fbverify VERSION 0.2.0 LANGUAGES CXX
+  DESCRIPTION "certified PID gains for manipulators on flexible, suspended bases")
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -30,3 +30,14 @@ add_custom_command(OUTPUT ${FBV_MAN_PAGE}
   COMMENT "Writing the man page fbverify.1 from fbverify --help")
 add_custom_target(fbv_man_page ALL DEPENDS ${FBV_MAN_PAGE})
 install(FILES ${FBV_MAN_PAGE} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+
+# `cpack -G DEB` in the build folder: a .deb of what is installed above, into /usr. Its Depends
+# are the runtime packages of the shared libraries fbverify links, as dpkg-shlibdeps finds them
+# (docs/install.md): no -dev package, which only building against the CMake package needs.
+set(CPACK_PACKAGE_NAME fbverify)
+set(CPACK_PACKAGE_CONTACT "fbverify maintainers <maintainers@users.noreply.fbverify.example>")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+include(CPack)

@@ -10,7 +10,7 @@
 #include "fbv/version.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{"fbverify: certified PID gains for manipulators on flexible, suspended bases"};
+  CLI::App app{std::string("fbverify: ") + fbv::kDescription};
   app.set_version_flag("--version", std::string("fbverify ") + fbv::kVersion + " (commit " + fbv::kCommit + ")");
   app.require_subcommand(0, 1);
   fbv::cli::register_commands(app);
