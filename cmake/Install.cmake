@@ -1,6 +1,6 @@
 # What `cmake --install` adds to the layers fbv_layer installs (cmake/Layers.cmake): the headers
-# outside a layer's folder, the CMake package fbverify, the shipped models and the docs
-# (docs/install.md).
+# outside a layer's folder, the CMake package fbverify, the shipped models, the docs and the man
+# page; and `cpack -G DEB`'s settings (docs/install.md).
 include(CMakePackageConfigHelpers)
 
 file(GLOB FBV_LOOSE_HEADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/fbv/*.hpp)
