@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.25)
-project(fbverify VERSION 0.2.0 LANGUAGES CXX)
+project(fbverify VERSION 0.2.0 LANGUAGES CXX
+  DESCRIPTION "certified PID gains for manipulators on flexible, suspended bases")
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -54,6 +55,18 @@ foreach(dir IN LISTS mujoco_includes)
 endforeach()
 set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${mujoco_existing_includes}")
 
+# The commit `fbverify --version` names, read when CMake configures (so a commit made since shows
+# after the next configure); "unknown" outside a git checkout of this tree, e.g. from a tarball.
+set(FBV_COMMIT unknown)
+find_package(Git QUIET)
+if(GIT_FOUND AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/.git)
+  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty --abbrev=12
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR} RESULT_VARIABLE git_status
+    OUTPUT_VARIABLE git_commit OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  if(git_status EQUAL 0)
+    set(FBV_COMMIT ${git_commit})
+  endif()
+endif()
 configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/fbv/version.hpp @ONLY)
 
 # The trusted core: interval type, rigorous elementary functions. Kept as its own library so
@@ -63,7 +76,12 @@ find_library(TINYXML_LIBRARY tinyxml REQUIRED)
 # Lowest first; each layer names the layers it uses (the ones below those come with them).
 # core, io and checker are the trusted part with the certificate's format (docs/architecture.md).
 fbv_layer(core LINK Eigen3::Eigen Boost::headers)
-target_include_directories(fbv_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_include_directories(fbv_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# The build sets the FP flags project-wide; a consumer of the installed package compiles the core's
+# inline interval code itself, so it gets them from the target.
+target_compile_options(fbv_core INTERFACE "$<INSTALL_INTERFACE:${FBV_FP_FLAGS}>")
 fbv_layer(io DEPENDS core LINK fmt::fmt nlohmann_json::nlohmann_json)
 fbv_layer(linalg DEPENDS core)
 fbv_layer(model DEPENDS io linalg LINK yaml-cpp ${urdfdom_LIBRARIES} ${TINYXML_LIBRARY} fmt::fmt)
@@ -79,11 +97,13 @@ fbv_layer(certify DEPENDS conditions constants)
 fbv_layer(checker DEPENDS conditions LINK ${FBV_MPFI_LIBRARIES})
 fbv_layer(region DEPENDS certify)
 fbv_layer(report DEPENDS region)
-fbv_layer(simulate DEPENDS region report LINK mujoco::mujoco TBB::tbb)
+# Not exported: a consumer would have to repeat the repair of mujoco::mujoco's include dirs above.
+fbv_layer(simulate NOT_EXPORTED DEPENDS region report LINK mujoco::mujoco TBB::tbb)
 fbv_layer(cli PROGRAM fbverify DEPENDS checker simulate LINK CLI11::CLI11)
 target_include_directories(fbverify PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 fbv_write_layer_table(${CMAKE_CURRENT_BINARY_DIR}/layers.txt)
 fbv_write_link_closure(fbv_checker ${CMAKE_CURRENT_BINARY_DIR}/checker-links.txt)
+include(Install)
 # Everything but the command line, for the tests, fuzzers and benchmarks.
 add_library(fbv INTERFACE)
 target_link_libraries(fbv INTERFACE fbv_checker fbv_simulate)
