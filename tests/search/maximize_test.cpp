@@ -103,7 +103,9 @@ TEST(BranchAndBound, MilestonesAreTheCoarserGapsReachedOnTheWay) {
     EXPECT_EQ(r.milestones[i].gap, kMilestoneGaps[i]);
     EXPECT_LE(r.milestones[i].boxes, r.boxes);
     EXPECT_LE(r.milestones[i].seconds, r.seconds);
-    if (i > 0) EXPECT_GE(r.milestones[i].boxes, r.milestones[i - 1].boxes);
+    if (i > 0) {
+      EXPECT_GE(r.milestones[i].boxes, r.milestones[i - 1].boxes);
+    }
   }
   o.relative_gap = 1e-12;
   o.max_boxes = 50;

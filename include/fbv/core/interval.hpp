@@ -4,8 +4,8 @@
 //  * arithmetic: Boost's rounded_arith_opp (both bounds computed in round-upward, the lower one
 //    as -((-a) op b)); the rounding object's constructor verifies MXCSR on EVERY operation, so
 //    interval code run outside a RoundingScope throws instead of returning a wrong bound;
-//  * sqrt: not Boost's (it switches modes and GCC may reuse one result for both bounds, see
-//    notes/RIGOR.md); the upper bound is sqrt rounded up, the lower bound the same value or its
+//  * sqrt: not Boost's (it switches modes and GCC may reuse one result for both bounds:
+//    docs/method.md, "Floating point"); the upper bound is sqrt rounded up, the lower bound the same value or its
 //    predecessor, decided by an exact square test;
 //  * sin, cos, tan, exp, log: dispatched through the ElementaryBackend in force (below); the
 //    default one rests on glibc and kTranscendentalAssumption (interval.cpp);
