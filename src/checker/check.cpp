@@ -298,7 +298,7 @@ ReusedConstants reuse_certified_constants(const fs::path& file, const RobotModel
 
   CheckReport report;
   Replay replay(report, {});
-  std::vector<std::string> reused, searched;
+  std::vector<ConstantId> reused, searched;
   bool have_k_x = false;
   std::vector<ConstantId> order = constants_the_conditions_use();
   std::stable_partition(order.begin(), order.end(), [](ConstantId id) { return id == ConstantId::kKx; });
@@ -310,18 +310,18 @@ ReusedConstants reuse_certified_constants(const fs::path& file, const RobotModel
     if (entry != cert.constants.end() && (!ball || have_k_x))
       c = replay.constant(robot, *entry, constant_problem(robot, id, ball ? replay.ball_radius_ : 0.0));
     if (!c || report.failed.size() != failed_before || !c->valid) {
-      searched.push_back(to_string(id));
+      searched.push_back(id);
       continue;
     }
     if (id == ConstantId::kKx) have_k_x = true, replay.ball_radius_ = c->upper;
-    reused.push_back(to_string(id));
+    reused.push_back(id);
     out.constants.push_back(std::move(*c));
   }
   if (!reused.empty())
-    out.notes.push_back(fmt::format("{}: reused {} (each cover replayed on this model)", file.string(), fmt::join(reused, ", ")));
+    out.notes.push_back(fmt::format("{}: reused {} (each cover replayed on this model)", file.string(), fmt::join(names_of(reused), ", ")));
   if (!searched.empty())
     out.notes.push_back(fmt::format("{}: searched {} (not in the certificate, not replaying bit for bit{})", file.string(),
-                                    fmt::join(searched, ", "), have_k_x ? "" : ", or a minimum over the ball of a k_x not reused"));
+                                    fmt::join(names_of(searched), ", "), have_k_x ? "" : ", or a minimum over the ball of a k_x not reused"));
   return out;
 }
 
