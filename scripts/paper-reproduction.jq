@@ -16,12 +16,14 @@ def interval($m):
   "[\(if $m[0] == null then "-inf" else num($m[0]; "down") end), \(if $m[1] == null then "+inf" else num($m[1]; "up") end)]";
 def model_file($name): run($name).model_file // {
     "constants-planar": "models/planar/model.yaml",
-    "constants-rover-wrist": "models/rover/model-wrist.yaml",
-    "info-rover-wrist": "models/rover/model-wrist.yaml" }[$name];
+    "constants-planar-pitch": "models/planar/model-pitch-1.4.yaml",
+    "constants-rover-wrist": "models/rover/model-wrist.yaml" }[$name];
 def short_path: sub("^.*/shared/"; "shared/");
 # The constant of a row; k (42) is fbverify's derived enclosure (`constants --json`, `derived`).
 def constant($row):
-  if $row.constant == "k" then run($row.run).derived.k else run($row.run).constants[$row.constant] end;
+  if $row.constant == "k" then run($row.run).derived.k
+  elif $row.constant == "total_mass" then run($row.run).estimates.total_mass
+  else run($row.run).constants[$row.constant] end;
 def lower_cell($c):
   if $c.sense == "value" then num($c.lower; "nearest")
   elif $c.status == "derived" then "\(num($c.lower; "down")) (from attained values)"
@@ -33,22 +35,19 @@ def upper_cell($c):
   elif $c.status == "derived" then "\(num($c.upper; "up")) (from proven bounds)"
   elif $c.sense == "supremum" then "\(num($c.upper; "up")) (proven)"
   else "\(num($c.upper; "up")) (attained)" end;
-def verdict($p; $c):
-  if $p == null then "—"
-  elif $c.sense == "value" then
-    (if (($p - $c.lower) | fabs) <= 1e-9 * $c.lower then "matches" else "differs" end)
-  elif $c.sense == "supremum" then
-    (if (($p - $c.lower) | fabs) <= 1e-6 * ($c.lower | fabs) then "matches the attained value"
-     elif $p < $c.lower then "**below the attained value: an under-estimate**, not a bound"
-     elif $c.status == "not_proven" then "undecidable: fbverify proves no bound on this domain"
-     elif $p > $c.upper then "above the proven bound: conservative (a valid bound)"
-     else "inside the enclosure (undecided at this budget)" end)
-  else
-    (if (($p - $c.upper) | fabs) <= 1e-6 * ($c.upper | fabs) then "matches the attained value"
-     elif $p > $c.upper then "**above the attained value: an over-estimate**, not a bound"
-     elif $c.status == "not_proven" then "undecidable: fbverify proves no bound on this domain"
-     elif $p < $c.lower then "below the proven bound: conservative (a valid bound)"
-     else "inside the enclosure (undecided at this budget)" end) end;
+# fbverify's verdict on the paper's value (constants --compare), in the document's words.
+def verdict($row; $c):
+  if $row.paper == null then "—"
+  else {
+    "matches_value": "matches", "differs_from_value": "differs",
+    "matches_attained": "matches the attained value",
+    "under_estimate": "**below the attained value: an under-estimate**, not a bound",
+    "over_estimate": "**above the attained value: an over-estimate**, not a bound",
+    "no_proven_bound": "undecidable: fbverify proves no bound on this domain",
+    "valid_bound": (if $c.sense == "supremum" then "above" else "below" end
+                    | "\(.) the proven bound: conservative (a valid bound)"),
+    "inside_enclosure": "inside the enclosure (undecided at this budget)"
+  }[run($row.run).estimates[$row.constant].verdict] end;
 def witness_text($w): $w | to_entries | map("\(.key) \(num(.value; "nearest"))") | join(", ");
 
 def constants_table($table):
@@ -57,7 +56,7 @@ def constants_table($table):
     "|---|---|---|---|---|---|---|",
     ($rows[] | . as $row | constant($row) as $c
       | ($row.paper | if . == null then null else tonumber end) as $p
-      | "| \($row.label) | \(if $p == null then "—" else round_to($p; 6; "nearest") | tostring end) (\($row.source)) | `\(model_file($row.run))` | \(lower_cell($c)) | \(upper_cell($c)) | \(verdict($p; $c)) | \($row.explanation) |"),
+      | "| \($row.label) | \(if $p == null then "—" else round_to($p; 6; "nearest") | tostring end) (\($row.source)) | `\(model_file($row.run))` | \(lower_cell($c)) | \(upper_cell($c)) | \(verdict($row; $c)) | \($row.explanation) |"),
     "",
     "Witnesses (the states at which the attained values are reached):",
     "",

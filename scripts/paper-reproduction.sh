@@ -42,7 +42,7 @@ done
 
 fbv="$BUILD_DIR/fbverify"
 runs="$BUILD_DIR/paper-reproduction"
-mkdir -p "$runs"
+mkdir -p "$runs/estimates"
 [ "$REUSE" = 1 ] || cmake --build "$BUILD_DIR" -j2 --target fbverify >/dev/null
 start_seconds=$SECONDS
 
@@ -62,14 +62,18 @@ fbv_json() {
 planar_budget=(--time-limit 0 --max-boxes "$PLANAR_BOXES")
 rover_budget=(--time-limit 0 --max-boxes "$ROVER_BOXES")
 
-# Constants that no certification computes (the six of (45)-(50) come with the certifications).
-fbv_json constants-planar constants models/planar/model.yaml --only k_C --only k_B "${planar_budget[@]}"
+# estimates RUN: the paper's values of RUN's rows, the file fbverify constants --compare classifies.
+estimates() {
+  jq --arg run "$1" '[.rows[] | select(.run == $run and .paper != null) | {(.constant): .paper}] | add' "$VALUES" \
+    >"$runs/estimates/$1.json"
+  echo "$runs/estimates/$1.json"
+}
+fbv_json constants-planar constants models/planar/model.yaml --compare "$(estimates constants-planar)" "${planar_budget[@]}"
+fbv_json constants-planar-pitch constants models/planar/model-pitch-1.4.yaml \
+  --compare "$(estimates constants-planar-pitch)" "${planar_budget[@]}"
 # The authors computed their constants with the wrist active (docs/method.md, "The two case studies").
-fbv_json constants-rover-wrist constants models/rover/model-wrist.yaml "${rover_budget[@]}"
-# The model's total mass (the enclosure of its decimals), in the form of a constant.
-[ "$REUSE" = 1 ] || "$fbv" info --json models/rover/model-wrist.yaml |
-  jq '{constants: {total_mass: {lower: .total_mass[0], upper: .total_mass[1], sense: "value", status: "exact"}}}' \
-  >"$runs/info-rover-wrist.json"
+fbv_json constants-rover-wrist constants models/rover/model-wrist.yaml --compare "$(estimates constants-rover-wrist)" \
+  "${rover_budget[@]}"
 
 # GAINS name | file | --model (or empty) | label | budget (planar or rover)
 gains_runs="certify-planar-paper|models/planar/gains-paper.yaml||Table I|planar

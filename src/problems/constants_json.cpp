@@ -1,29 +1,6 @@
 #include "fbv/problems/constants_json.hpp"
 
-#include <optional>
-
 namespace fbv {
-namespace {
-
-// k (42) from the reported enclosures, rounded outward: from the attained values (a lower bound,
-// every term being non-negative) to the proven bounds. Only when all three were computed.
-std::optional<nlohmann::json> derived_k(const ConstantsReport& report) {
-  const CertifiedConstant *k_g = report.find(ConstantId::kKg), *k_K = report.find(ConstantId::kKK),
-                          *k_x = report.find(ConstantId::kKx);
-  if (!k_g || !k_K || !k_x) return std::nullopt;
-  RoundingScope rounding;
-  const auto side = [&](double CertifiedConstant::*end) {
-    return k_of_gravity_and_springs(Interval(k_g->*end), Interval(k_K->*end), Interval(k_x->*end));
-  };
-  const bool proven = k_g->valid && k_K->valid && k_x->valid;
-  return nlohmann::json{{"lower", side(&CertifiedConstant::lower).lower()},
-                        {"upper", side(&CertifiedConstant::upper).upper()},
-                        {"sense", "supremum"},
-                        {"status", proven ? "derived" : "not_proven"},
-                        {"formula", "k_g + k_K k_x (42)"}};
-}
-
-}  // namespace
 
 nlohmann::json constants_to_json(const ConstantsReport& report) {
   nlohmann::json j;
@@ -47,7 +24,12 @@ nlohmann::json constants_to_json(const ConstantsReport& report) {
       if (m.gap >= c.relative_gap()) e["gap_reached"].push_back({{"gap", m.gap}, {"seconds", m.seconds}, {"boxes", m.boxes}});
     if (!c.note.empty()) e["note"] = c.note;
   }
-  if (const auto k = derived_k(report)) j["derived"]["k"] = *k;
+  if (const auto k = derived_k(report))
+    j["derived"]["k"] = {{"lower", k->lower},
+                         {"upper", k->upper},
+                         {"sense", "supremum"},
+                         {"status", k->proven ? "derived" : "not_proven"},
+                         {"formula", "k_g + k_K k_x (42)"}};
   return j;
 }
 

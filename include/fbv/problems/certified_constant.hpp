@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -54,5 +55,14 @@ struct ConstantsReport {
   const CertifiedConstant& get(ConstantId id) const;
   const CertifiedConstant* find(ConstantId id) const;  // nullptr: not computed
 };
+
+// k (42) over a report's enclosures of k_g, k_K and k_x, rounded outward: from their attained
+// values (a lower bound, every term being non-negative) to their proven bounds. nullopt unless
+// the report has all three; not proven when one of them is not.
+struct DerivedK {
+  double lower = 0, upper = 0;
+  bool proven = false;
+};
+std::optional<DerivedK> derived_k(const ConstantsReport& report);
 
 }  // namespace fbv
