@@ -96,3 +96,7 @@ string(REPLACE "." "\\." version_pattern "fbverify ${PROJECT_VERSION} (commit ${
 string(REPLACE "(" "\\(" version_pattern "${version_pattern}")
 string(REPLACE ")" "\\)" version_pattern "${version_pattern}")
 set_tests_properties(Version.NamesTheCommit PROPERTIES PASS_REGULAR_EXPRESSION "^${version_pattern}\n$")
+
+# The CI gate of action.yml and ci/fbverify.gitlab-ci.yml (scripts/ci-gate.sh), on the planar model.
+add_test(NAME CiGate.RunsEveryFileAndFailsOnTheFirstNonPass
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/ci_gate_test.sh $<TARGET_FILE:fbverify> ${PROJECT_SOURCE_DIR})
