@@ -1,19 +1,8 @@
 # Renders one block of docs/paper-reproduction.md (scripts/paper-reproduction.sh passes
 # $block, the runs' JSON as $all[0] ({NAME: result}), scripts/paper-values.json as $values, the gains runs and the
-# budgets). Numbers: 6 significant digits, rounded outward (a lower end down, an upper end up),
-# so every printed bound is still a bound.
+# budgets). The number formatting is scripts/format.jq's.
+include "format";
 def run($name): $all[0][$name];
-def round_to($x; $digits; $mode):
-  if $x == 0 then 0
-  else ($digits - 1 - ($x | fabs | log10 | floor)) as $k
-    | (if $k >= 0 then $x * pow(10; $k) else $x / pow(10; -$k) end) as $scaled
-    | ($scaled | if $mode == "down" then floor elif $mode == "up" then ceil else round end) as $r
-    | if $k >= 0 then $r / pow(10; $k) else $r * pow(10; -$k) end
-  end;
-def num($x; $mode): if $x == null then "—" else round_to($x; 6; $mode) | tostring end;
-# An unbounded end (null in fbverify's JSON) is printed as -inf or +inf.
-def interval($m):
-  "[\(if $m[0] == null then "-inf" else num($m[0]; "down") end), \(if $m[1] == null then "+inf" else num($m[1]; "up") end)]";
 def model_file($name): run($name).model_file // {
     "constants-planar": "models/planar/model.yaml",
     "constants-planar-pitch": "models/planar/model-pitch-1.4.yaml",
@@ -63,11 +52,6 @@ def constants_table($table):
     ($rows[] | . as $row | constant($row) as $c | select($c.witness != null)
       | "- \($row.label), `\(model_file($row.run))`: \(witness_text($c.witness))");
 
-def condition_cell($cond):
-  if $cond == null then "—"
-  else ({"holds": "✓", "violated": "✗", "undecided": "?"}[$cond.truth] // $cond.truth) as $mark
-    | if $cond.margin[0] == null and $cond.margin[1] == null then "\($mark) \($cond.truth)"
-      else "\($mark) \(interval($cond.margin))" end end;
 def gains_rows: $gains_runs | split("\n") | map(split("|") | {name: .[0], label: .[3]});
 def gains_table:
   "| gains file | model | α | verdict | (45) | (46) | (47) | (48) | (49) | (50) |",
@@ -98,21 +82,12 @@ def alpha_table:
   "| `models/rover/model.yaml` (±0.5 rad) | α = 0.5 (62); the CSV (wrist active): 0.2763 < α < 1.5095 | \(range_from_certify("certify-rover-paper")) | — |",
   "| `models/rover/model-small-passive.yaml` | α = 0.5 (62) | \(alpha_cell(run("tune-rover-small"))) | \(alpha_outer(run("tune-rover-small"))) |";
 
-def sweep_table($name; $what):
-  run($name) as $s
-  | "| \($what) | verdict | conditions that do not hold (midpoint margins) |",
-    "|---|---|---|",
-    ($s.steps[] | "| \(num(.value; "nearest")) | \(.verdict | gsub("_"; " ")) | \(if .limited_by == "" then "—" else .limited_by end) |"),
-    "",
-    (if $s.certified == null then "**No value certified** at this budget; the first failing value is \(num($s.first_failing; "nearest")) (\($s.limited_by))."
-     else "**Largest certified: \(num($s.certified; "nearest"))**; not certified at this budget at \(num($s.first_failing; "nearest")): \($s.limited_by)." end);
-
 if $block == "budgets" then
   "Budgets: `--time-limit 0 --max-boxes \($planar_boxes)` per constant for the planar model, `--max-boxes \($rover_boxes)` for the rover, the sweeps included (those of proofs/README.md, so the verdicts are the shipped certificates'), relative gap 1e-3."
 elif $block == "planar-constants" then constants_table("planar")
 elif $block == "rover-constants" then constants_table("rover")
 elif $block == "gains" then gains_table
 elif $block == "alpha" then alpha_table
-elif $block == "payload" then sweep_table("sweep-payload"; "payload mass upper end (kg)")
-elif $block == "domain" then sweep_table("sweep-domain"; "passive box scale s")
+elif $block == "payload" then sweep_table(run("sweep-payload"); "payload mass upper end (kg)")
+elif $block == "domain" then sweep_table(run("sweep-domain"); "passive box scale s")
 else error("unknown block \($block)") end

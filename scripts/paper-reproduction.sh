@@ -40,25 +40,12 @@ for file in "$ros_file" "$authors_csv"; do
   [ -f "$file" ] || { echo "paper-reproduction: $file not found" >&2; exit 3; }
 done
 
-fbv="$BUILD_DIR/fbverify"
-runs="$BUILD_DIR/paper-reproduction"
+NAME=paper-reproduction
+# shellcheck source=scripts/generated-doc.sh
+source scripts/generated-doc.sh
 mkdir -p "$runs/estimates"
-[ "$REUSE" = 1 ] || cmake --build "$BUILD_DIR" -j2 --target fbverify >/dev/null
 start_seconds=$SECONDS
 
-# fbv_json NAME ARGS...: fbverify's JSON in $runs/NAME.json. Exit codes 1 (not certified) and
-# 2 (inconclusive) are results; 3 and 4 stop the script.
-fbv_json() {
-  local name="$1" status=0
-  shift
-  [ "$REUSE" = 1 ] && return
-  echo "paper-reproduction: $name" >&2
-  "$fbv" "$@" --json >"$runs/$name.json" || status=$?
-  if [ "$status" -ge 3 ]; then
-    echo "paper-reproduction: fbverify $* failed (exit $status)" >&2
-    exit "$status"
-  fi
-}
 planar_budget=(--time-limit 0 --max-boxes "$PLANAR_BOXES")
 rover_budget=(--time-limit 0 --max-boxes "$ROVER_BOXES")
 
@@ -97,52 +84,23 @@ fbv_json sweep-payload certify models/rover/gains-certified.yaml --model models/
   --max-payload --tolerance "$PAYLOAD_TOLERANCE" "${rover_budget[@]}"
 fbv_json sweep-domain certify models/rover/gains-certified.yaml --sweep-domain --sweep-max 5 \
   --tolerance "$DOMAIN_TOLERANCE" "${rover_budget[@]}"
-echo "paper-reproduction: fbverify runs took $((SECONDS - start_seconds)) s" >&2
+echo "$NAME: fbverify runs took $((SECONDS - start_seconds)) s" >&2
 
 # The copied authors' values must be the CSV's, digit for digit.
 while IFS=$'\t' read -r key value; do
   csv_value=$(tr -d '\r' <"$authors_csv" | awk -F, -v key="$key" '$1 == key {print $2}')
   if [ "$csv_value" != "$value" ]; then
-    echo "paper-reproduction: $VALUES has $key = $value, $authors_csv has '$csv_value'" >&2
+    echo "$NAME: $VALUES has $key = $value, $authors_csv has '$csv_value'" >&2
     exit 3
   fi
 done < <(jq -r '.rows[] | select(.csv) | "\(.csv)\t\(.paper)"' "$VALUES")
 
-# The runs' JSON as one object {NAME: result}, for the renderer.
-merged=$(mktemp)
-trap 'rm -f "$merged"' EXIT
-for f in "$runs"/*.json; do jq -c --arg n "$(basename "$f" .json)" '{($n): .}' "$f"; done | jq -s add >"$merged"
-
+merge_runs
 # render BLOCK: one block of the document (scripts/paper-reproduction.jq).
 render() {
   jq -r -n --arg block "$1" --arg gains_runs "$gains_runs" \
     --arg planar_boxes "$PLANAR_BOXES" --arg rover_boxes "$ROVER_BOXES" \
-    --slurpfile values "$VALUES" --slurpfile all "$merged" -f scripts/paper-reproduction.jq
+    --slurpfile values "$VALUES" --slurpfile all "$merged" -L scripts -f scripts/paper-reproduction.jq
 }
-
-# The template with each line @@BLOCK@@ replaced by its rendering.
-generate() {
-  local line
-  while IFS= read -r line; do
-    if [[ "$line" =~ ^@@([a-z-]+)@@$ ]]; then
-      render "${BASH_REMATCH[1]}"
-    else
-      printf '%s\n' "$line"
-    fi
-  done <"$TEMPLATE" |
-    sed -e "s/{{payload_tolerance}}/$PAYLOAD_TOLERANCE/g" -e "s/{{domain_tolerance}}/$DOMAIN_TOLERANCE/g"
-}
-
-if [ "$check" = 1 ]; then
-  fresh=$(mktemp)
-  trap 'rm -f "$merged" "$fresh"' EXIT
-  generate >"$fresh"
-  if ! diff -u "$OUT" "$fresh"; then
-    echo "paper-reproduction: $OUT is out of date: run scripts/paper-reproduction.sh and commit it" >&2
-    exit 1
-  fi
-  echo "paper-reproduction: $OUT is up to date" >&2
-else
-  generate >"$OUT"
-  echo "paper-reproduction: wrote $OUT" >&2
-fi
+substitute() { sed -e "s/{{payload_tolerance}}/$PAYLOAD_TOLERANCE/g" -e "s/{{domain_tolerance}}/$DOMAIN_TOLERANCE/g"; }
+write_or_check
