@@ -9,7 +9,7 @@
 #include "fbv/constants/constants.hpp"
 #include "fbv/exit_codes.hpp"
 #include "fbv/problems/constants_json.hpp"
-#include "fbv/problems/estimates.hpp"
+#include "fbv/constants/estimates.hpp"
 
 namespace fbv::cli {
 namespace {

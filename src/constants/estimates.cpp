@@ -1,4 +1,4 @@
-#include "fbv/problems/estimates.hpp"
+#include "fbv/constants/estimates.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <tuple>
 
-#include "fbv/problems/estimates.hpp"
+#include "fbv/constants/estimates.hpp"
 #include "model/test_models.hpp"
 
 namespace fbv {
