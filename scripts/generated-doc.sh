@@ -2,10 +2,20 @@
 # (scripts/paper-reproduction.sh, scripts/payload-docs.sh): run fbverify, merge the runs, fill the
 # template, write the document or check that the committed one is up to date.
 #
-# The sourcing script sets NAME (for messages), OUT (the document), TEMPLATE, BUILD_DIR, REUSE (1:
-# only render, from the kept runs) and check (1: --check), and defines render BLOCK, which prints
-# the block that replaces a template line @@BLOCK@@, and substitute, a filter for {{...}} fields.
+# The sourcing script sets NAME (scripts/NAME.sh, for messages), passes its arguments
+# ([--check]), and before write_or_check sets OUT (the document) and TEMPLATE and defines render
+# BLOCK, which prints the block that replaces a template line @@BLOCK@@, and substitute, a filter
+# for {{...}} fields. Environment: BUILD_DIR [build], REUSE [0] (1: only render, from the runs
+# kept in BUILD_DIR/NAME/).
 
+check=0
+case "${1:-}" in
+  --check) check=1 ;;
+  "") ;;
+  *) echo "usage: scripts/$NAME.sh [--check]" >&2; exit 3 ;;
+esac
+BUILD_DIR=${BUILD_DIR:-build}
+REUSE=${REUSE:-0}
 fbv="$BUILD_DIR/fbverify"
 runs="$BUILD_DIR/$NAME"
 mkdir -p "$runs"

@@ -17,15 +17,11 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-check=0
-case "${1:-}" in
-  --check) check=1 ;;
-  "") ;;
-  *) echo "usage: scripts/paper-reproduction.sh [--check]" >&2; exit 3 ;;
-esac
-
-BUILD_DIR=${BUILD_DIR:-build}
-REUSE=${REUSE:-0}
+NAME=paper-reproduction
+# Parses --check, sets BUILD_DIR and REUSE, builds fbverify, and defines fbv_json, merge_runs and
+# write_or_check.
+# shellcheck source=scripts/generated-doc.sh
+source scripts/generated-doc.sh "$@"
 OUT=docs/paper-reproduction.md
 VALUES=scripts/paper-values.json
 TEMPLATE=scripts/paper-reproduction.md.in
@@ -40,9 +36,6 @@ for file in "$ros_file" "$authors_csv"; do
   [ -f "$file" ] || { echo "paper-reproduction: $file not found" >&2; exit 3; }
 done
 
-NAME=paper-reproduction
-# shellcheck source=scripts/generated-doc.sh
-source scripts/generated-doc.sh
 mkdir -p "$runs/estimates"
 start_seconds=$SECONDS
 

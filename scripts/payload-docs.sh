@@ -15,15 +15,11 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-check=0
-case "${1:-}" in
-  --check) check=1 ;;
-  "") ;;
-  *) echo "usage: scripts/payload-docs.sh [--check]" >&2; exit 3 ;;
-esac
-
-BUILD_DIR=${BUILD_DIR:-build}
-REUSE=${REUSE:-0}
+NAME=payload-docs
+# Parses --check, sets BUILD_DIR and REUSE, builds fbverify, and defines fbv_json, merge_runs and
+# write_or_check.
+# shellcheck source=scripts/generated-doc.sh
+source scripts/generated-doc.sh "$@"
 OUT=docs/payload.md
 TEMPLATE=scripts/payload.md.in
 ROVER_BOXES=20000
@@ -32,9 +28,6 @@ PAYLOAD_TOLERANCE=0.1   # kg
 DOMAIN_TOLERANCE=0.25   # passive-box scale
 PLANAR_TOLERANCE=0.05
 
-NAME=payload-docs
-# shellcheck source=scripts/generated-doc.sh
-source scripts/generated-doc.sh
 rover=(--time-limit 0 --max-boxes "$ROVER_BOXES")
 planar=(--time-limit 0 --max-boxes "$PLANAR_BOXES")
 gains=models/rover/gains-certified.yaml
