@@ -171,6 +171,7 @@ Result maximize(const Objective& f, const Box& domain, const Options& options) {
   std::priority_queue<OpenBox, std::vector<OpenBox>, ByUpper> open;
 
   double lower = -kInf;
+  const double incumbent = options.incumbent.value_or(-kInf);
   std::vector<double> witness = midpoint(domain);
   std::vector<std::pair<std::string, double>> witness_parameters;
   // The best estimate a rigorous evaluation has confirmed: a probe is tried as a witness when
@@ -188,7 +189,7 @@ Result maximize(const Objective& f, const Box& domain, const Options& options) {
 
   {
     Evaluation root = f.evaluate(domain);
-    nodes[0].upper = root.infeasible ? -kInf : root.value.upper();
+    nodes[0].upper = root.infeasible ? -kInf : std::min(root.value.upper(), options.inherited_bound.value_or(kInf));
     open.push({0, nodes[0].upper, domain, std::move(root.gradient)});
     try_witness(witness);
     try_witness(local_search(f, witness, domain));
@@ -207,10 +208,11 @@ Result maximize(const Objective& f, const Box& domain, const Options& options) {
   if (nodes[0].upper == -kInf) open.pop();  // nothing feasible at all
   while (!open.empty()) {
     const double upper = std::max(open.top().upper, closed_upper);
-    const double gap = relative_gap(lower, upper);
+    const double known = std::max(lower, incumbent);
+    const double gap = relative_gap(known, upper);
     progress.update(result.boxes, gap);
     note_milestones(gap);
-    if (gap <= options.relative_gap || upper - lower <= options.absolute_gap) break;
+    if (gap <= options.relative_gap || upper - known <= options.absolute_gap) break;
     if (result.boxes >= options.max_boxes ||
         (options.time_limit_seconds > 0 && elapsed() > options.time_limit_seconds)) {
       result.status = Status::kBudgetExhausted;
@@ -245,7 +247,7 @@ Result maximize(const Objective& f, const Box& domain, const Options& options) {
         ++result.boxes;
         if (!c.eval.infeasible && c.probe_estimate > std::max(best_estimate, new_best_estimate))
           new_best_estimate = c.probe_estimate, new_best = c.probe;
-        if (n.upper <= lower)
+        if (n.upper <= std::max(lower, incumbent))
           closed_upper = std::max(closed_upper, n.upper);  // pruned: cannot hold the maximum
         else
           open.push({id, n.upper, std::move(c.box), std::move(c.eval.gradient)});
@@ -302,7 +304,10 @@ class Negated : public Objective {
 }  // namespace
 
 Result minimize(const Objective& f, const Box& domain, const Options& options) {
-  Result r = maximize(Negated(f), domain, options);
+  Options negated = options;
+  if (options.incumbent) negated.incumbent = -*options.incumbent;
+  if (options.inherited_bound) negated.inherited_bound = -*options.inherited_bound;
+  Result r = maximize(Negated(f), domain, negated);
   std::swap(r.lower, r.upper);
   r.lower = -r.lower;
   r.upper = -r.upper;

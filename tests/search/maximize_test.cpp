@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -138,6 +139,49 @@ TEST(BranchAndBound, CoverIsACompleteTree) {
   EXPECT_EQ(leaves, internal + 1);
   EXPECT_EQ(leaves, r.cover.leaf_bound.size());
   for (double b : r.cover.leaf_bound) EXPECT_LE(b, r.upper);
+}
+
+// One piece of a problem searched with another piece's witness value as the incumbent (a shard
+// of `run-shard`): the bowl's maximum 1 lies outside the piece x0 <= 0, whose own maximum is
+// 1 - 4 * 0.09 at (0, -0.2). Knowing 1 is reached elsewhere, the piece needs no tight bound of
+// its own: it stops as soon as its upper bound is below 1, and still reports its own witness.
+TEST(BranchAndBound, AnIncumbentStopsAPieceEarlierAndKeepsItsOwnLowerBound) {
+  auto obj = make_objective(kBowl, 2);
+  const Box piece = box2(-1, 0, -1, 1);
+  const double piece_maximum = 1.0 - 4.0 * 0.09;
+  Options o;
+  o.relative_gap = 1e-9;
+  const Result alone = maximize(obj, piece, o);
+  o.incumbent = 1.0;
+  const Result shared = maximize(obj, piece, o);
+  EXPECT_LT(shared.boxes, alone.boxes);
+  EXPECT_LE(shared.lower, piece_maximum);
+  EXPECT_GE(shared.upper, piece_maximum);
+  EXPECT_LT(shared.lower, *o.incumbent);  // its own witness, not the incumbent
+  EXPECT_LE(shared.upper, 1.0 + 1e-12);
+  std::size_t leaves = 0;
+  double largest = -std::numeric_limits<double>::infinity();
+  for_each_leaf(shared.cover, [&](const Box& leaf, double bound) {
+    ++leaves;
+    largest = std::max(largest, bound);
+    EXPECT_GE(bound, obj.estimate(midpoint(leaf)) - 1e-12);  // still a bound of f on its leaf
+  });
+  EXPECT_EQ(leaves, shared.cover.leaf_bound.size());
+  EXPECT_EQ(largest, shared.upper);
+}
+
+// minimize() takes the incumbent in terms of f too: a value the minimum is known to reach.
+TEST(BranchAndBound, MinimizeTakesTheIncumbentInTermsOfF) {
+  auto obj = make_objective(kBowl, 2);
+  const Box piece = box2(0, 1, -1, 1);  // the bowl's minimum on the square is at (-1, 1), not here
+  Options o;
+  o.relative_gap = 1e-9;
+  const Result alone = minimize(obj, piece, o);
+  o.incumbent = 1.0 - 4.0 * (1.69 + 1.44);
+  const Result shared = minimize(obj, piece, o);
+  EXPECT_LT(shared.boxes, alone.boxes);
+  EXPECT_GT(shared.upper, *o.incumbent);
+  EXPECT_GE(shared.lower, *o.incumbent - 1e-12);
 }
 
 }  // namespace

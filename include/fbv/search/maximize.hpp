@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 
 #include "fbv/bnb/box.hpp"
@@ -30,6 +31,17 @@ struct Options {
   int threads = 0;                 // 0: TBB's default
   bool progress = false;           // a progress line on stderr (only if it is a terminal)
   std::string label;               // shown in the progress line
+  // A value the maximum of f over the whole problem is known to reach (another piece's rigorous
+  // witness value, when the domain is one piece of it): the gap and pruning tests use the larger
+  // of it and this search's own witness value, but Result::lower stays the latter. In terms of f
+  // for minimize() too (a value the minimum reaches). Optional rather than -inf by default, since
+  // minimize() negates it and "none" is -inf for a maximum but +inf for a minimum.
+  std::optional<double> incumbent;
+  // A proven upper bound of f over the whole domain known beforehand: the bound of the box that
+  // encloses it in a larger cover (a piece of a plan tree). The root's bound is the smaller of it
+  // and the root's own, as a replay of the enclosing cover computes it, so that the piece's cover
+  // grafted there replays bit for bit. In terms of f for minimize() too (a lower bound there).
+  std::optional<double> inherited_bound;
 };
 
 Result maximize(const Objective& f, const Box& domain, const Options& options);
