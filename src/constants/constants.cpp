@@ -43,31 +43,33 @@ CertifiedConstant from_result(ConstantId id, const bnb::Result& r, const std::ve
   return c;
 }
 
-CertifiedConstant solve(const ConstantProblem& p, const ConstantsOptions& options) {
-  const auto engine = engine_options(options, to_string(p.id));
-  bnb::Result r = p.sense() == Sense::kSupremum ? bnb::maximize(*p.objective, p.domain, engine)
-                                              : bnb::minimize(*p.objective, p.domain, engine);
+bnb::Result search(const ConstantProblem& p, const bnb::Box& domain, const bnb::Options& engine) {
+  return p.sense() == Sense::kSupremum ? bnb::maximize(*p.objective, domain, engine)
+                                       : bnb::minimize(*p.objective, domain, engine);
+}
+
+}  // namespace detail
+
+CertifiedConstant constant_of_result(const RobotModel& robot, const ConstantProblem& p, bnb::Result r) {
   if (p.to_constant) {
     RoundingScope rounding;
     r.lower = p.to_constant(r.lower).lower();
     r.upper = p.to_constant(r.upper).upper();
   }
-  CertifiedConstant c = from_result(p.id, r, p.coordinates);
+  CertifiedConstant c = detail::from_result(p.id, r, p.coordinates);
   c.note = p.note;
-  return c;
-}
-
-}  // namespace detail
-
-CertifiedConstant certify_constant(const RobotModel& robot, ConstantId id, const ConstantsOptions& options,
-                                   double ball_radius) {
-  CertifiedConstant c = detail::solve(constant_problem(robot, id, ball_radius), options);
-  if (id == ConstantId::kKx && equilibria_may_reach_passive_boundary(robot, c.cover)) {
+  if (p.id == ConstantId::kKx && equilibria_may_reach_passive_boundary(robot, c.cover)) {
     c.valid = false;
     c.note += "; NOT PROVEN: equilibria may reach the boundary of the passive domain (and beyond "
               "it, where D says nothing): widen the passive ranges";
   }
   return c;
+}
+
+CertifiedConstant certify_constant(const RobotModel& robot, ConstantId id, const ConstantsOptions& options,
+                                   double ball_radius) {
+  const ConstantProblem p = constant_problem(robot, id, ball_radius);
+  return constant_of_result(robot, p, detail::search(p, p.domain, detail::engine_options(options, to_string(id))));
 }
 
 CertifiedConstant certify_ball_minimum(const RobotModel& robot, ConstantId id, const Interval& k_x,

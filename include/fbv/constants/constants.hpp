@@ -40,11 +40,18 @@ CertifiedConstant certify_constant(const RobotModel& robot, ConstantId id, const
 CertifiedConstant certify_ball_minimum(const RobotModel& robot, ConstantId id, const Interval& k_x,
                                        const ConstantsOptions& options);
 
+// The constant that a search result over the whole of `problem` (of this robot) proves, in the
+// objective's terms as maximize() and minimize() report it: its bounds mapped through
+// to_constant (outward), the problem's note, and for k_x the check of the passive boundary. The
+// one ending of every search, whole (certify_constant) or merged from pieces (fbv/shard).
+CertifiedConstant constant_of_result(const RobotModel& robot, const ConstantProblem& problem, bnb::Result result);
+
 namespace detail {
 bnb::Options engine_options(const ConstantsOptions& options, const std::string& label);
 CertifiedConstant from_result(ConstantId id, const bnb::Result& r, const std::vector<std::string>& coordinates);
-// Certifies a problem: maximise or minimise, map the bounds through to_constant (outward).
-CertifiedConstant solve(const ConstantProblem& problem, const ConstantsOptions& options);
+// Maximises or minimises the problem's objective over `domain` (its own, or a piece of it), as
+// its sense says.
+bnb::Result search(const ConstantProblem& problem, const bnb::Box& domain, const bnb::Options& engine);
 }  // namespace detail
 
 }  // namespace fbv
