@@ -21,9 +21,9 @@ namespace fbv::cli {
 namespace {
 
 struct CertifyArgs {
-  std::string gains, model, json_out, cert, report, junit, constants;
+  std::string gains, model, constants;
+  VerdictOutputs out;
   SearchArgs search{.time_limit = 30};
-  bool json = false;
   bool assume_integral = false;
   bool max_payload = false, sweep_domain = false;
   double tolerance = 0;  // of the sweeps; 0: 1% of the range searched
@@ -59,17 +59,7 @@ void print_screen(const GainsVerdict& v, const Gains& gains, const RobotModel& r
     std::cout << fmt::format("Refined: {} searched again for {:g} s each.\n", fmt::join(names_of(ids), ", "), limit *= 2);
 }
 
-// The output files' formats and folders are checked before the search, not after it.
-void check_report_names(const CertifyArgs& a) {
-  for (const std::string& file : {a.json_out, a.cert, a.report, a.junit})
-    if (!file.empty()) require_output_folder_of(file);
-  if (!a.report.empty() && report::format_of(a.report) == report::Format::kJunit)
-    throw InputError({a.report}, "--report writes .md or .html; use --junit for JUnit XML");
-  if (!a.junit.empty() && report::format_of(a.junit) != report::Format::kJunit)
-    throw InputError({a.junit}, "--junit writes JUnit XML: name the file .xml");
-}
-
-ConstantsOptions options_of(const CertifyArgs& a) { return constants_options(a.search, a.json); }
+ConstantsOptions options_of(const CertifyArgs& a) { return constants_options(a.search, a.out.json); }
 
 // --max-payload and --sweep-domain (fbv/certify/sweep.hpp).
 int sweep(const RobotModel& robot, const Gains& gains, const CertifyArgs& a) {
@@ -77,13 +67,13 @@ int sweep(const RobotModel& robot, const Gains& gains, const CertifyArgs& a) {
   const ParameterSweep sweep = parameter_sweep(
       robot, a.max_payload ? SweptParameter::kPayloadMass : SweptParameter::kDomainScale, a.sweep_max, a.tolerance);
   const ParameterSweepResult r = sweep_certification(robot, gains, sweep, options_of(a), [&](const SweepStep& s) {
-    if (!a.json)
+    if (!a.out.json)
       std::cout << fmt::format("{} = {:<10.6g} {:<14} ({:.0f} s)  {}\n", sweep.what(), s.value, to_string(s.verdict),
                                s.seconds, s.limited_by)
                 << std::flush;
   });
   const SweepResult& steps = r.sweep;
-  if (a.json)
+  if (a.out.json)
     std::cout << sweep_json(sweep, r).dump(2) << "\n";
   else if (!steps.certified)
     std::cout << fmt::format("\nNo tested {} certifies (down to {:.6g}); limited by {}. {:.0f} s.\n", sweep.what(),
@@ -98,7 +88,7 @@ int sweep(const RobotModel& robot, const Gains& gains, const CertifyArgs& a) {
 }
 
 int certify(const CertifyArgs& a) {
-  check_report_names(a);
+  check_verdict_outputs(a.out);
   const std::filesystem::path model_path = model_of_gains(a.gains, a.model);
   const RobotModel robot = load_model(model_path);
   const Gains gains = load_gains(a.gains, robot, {.assume_integral = a.assume_integral});
@@ -112,25 +102,42 @@ int certify(const CertifyArgs& a) {
   // Replayed constants are what the certificate proved: taken as they are, never refined.
   const double decide_within = a.constants.empty() && a.search.time_limit > 0 ? a.decide_within : 0.0;
   const GainsVerdict o = certify_gains(robot, gains, options_of(a), reused_constants(a.constants, robot), decide_within);
-  const nlohmann::json j = report::ResultFile::to_json(
-      o, gains, robot, {a.search.gap, a.search.time_limit, a.search.max_boxes, decide_within});
-  if (!a.json_out.empty()) report::ResultFile::write(j, a.json_out);
-  for (const auto& file : {a.report, a.junit})
+  return write_verdict_outputs(o, gains, robot, {a.search.gap, a.search.time_limit, a.search.max_boxes, decide_within}, a.out);
+}
+
+}  // namespace
+
+void check_verdict_outputs(const VerdictOutputs& out) {
+  for (const std::string& file : {out.json_out, out.cert, out.report, out.junit})
+    if (!file.empty()) require_output_folder_of(file);
+  if (!out.report.empty() && report::format_of(out.report) == report::Format::kJunit)
+    throw InputError({out.report}, "--report writes .md or .html; use --junit for JUnit XML");
+  if (!out.junit.empty() && report::format_of(out.junit) != report::Format::kJunit)
+    throw InputError({out.junit}, "--junit writes JUnit XML: name the file .xml");
+}
+
+int write_verdict_outputs(const GainsVerdict& v, const Gains& gains, const RobotModel& robot,
+                          const report::ResultSearch& search, const VerdictOutputs& out) {
+  const nlohmann::json j = report::ResultFile::to_json(v, gains, robot, search);
+  if (!out.json_out.empty()) report::ResultFile::write(j, out.json_out);
+  for (const auto& file : {out.report, out.junit})
     if (!file.empty()) report::write_report(file, report::ResultFile::from_json(j, "the result"));
-  if (!a.cert.empty())
+  if (!out.cert.empty())
     CertificateFile::write(
-        make_certificate({robot, gains, o.report, o.alpha_enclosure, o.alpha_chosen, o.conditions, o.verdict}, a.cert), a.cert);
-  if (a.json)
+        make_certificate({robot, gains, v.report, v.alpha_enclosure, v.alpha_chosen, v.conditions, v.verdict}, out.cert), out.cert);
+  if (out.json)
     std::cout << j.dump(2) << "\n";
   else
-    print_screen(o, gains, robot, a.search.time_limit);
-  switch (o.verdict) {
+    print_screen(v, gains, robot, search.time_limit_seconds);
+  switch (v.verdict) {
     case Verdict::kCertified: return exit_code::kSuccess;
     case Verdict::kNotCertified: return exit_code::kNotCertified;
     case Verdict::kInconclusive: return exit_code::kInconclusive;
   }
   return exit_code::kInternal;
 }
+
+namespace {
 
 CertifyArgs g_args;
 
@@ -139,11 +146,7 @@ void add_certify_options(CLI::App* cmd) {
   add_search_options(cmd, g_args.search);
   cmd->add_option("--constants", g_args.constants,
                   "reuse the constants a certificate (--cert) proves for this model, each replayed instead of searched");
-  cmd->add_option("--json-out", g_args.json_out, "also write the JSON result to this file");
-  cmd->add_option("--cert", g_args.cert, "write a certificate that `fbverify check` replays");
-  cmd->add_option("--report", g_args.report, "write a report: FILE.md (Markdown) or FILE.html (one self-contained page)");
-  cmd->add_option("--junit", g_args.junit, "write the conditions as JUnit XML test cases (FILE.xml) for CI");
-  cmd->add_flag("--json", g_args.json, "JSON output");
+  add_verdict_output_options(cmd, g_args.out);
   cmd->add_flag("--assume-integral", g_args.assume_integral,
                 "where a ROS file clamps the integral term to 0 (a PD runs), certify the PID of its `i:` values instead");
   cmd->add_flag("--max-payload", g_args.max_payload, "largest payload mass upper end that certifies (bisection)");
@@ -159,6 +162,14 @@ void add_certify_options(CLI::App* cmd) {
 }
 
 }  // namespace
+
+void add_verdict_output_options(CLI::App* cmd, VerdictOutputs& out) {
+  cmd->add_option("--json-out", out.json_out, "also write the JSON result to this file");
+  cmd->add_option("--cert", out.cert, "write a certificate that `fbverify check` replays");
+  cmd->add_option("--report", out.report, "write a report: FILE.md (Markdown) or FILE.html (one self-contained page)");
+  cmd->add_option("--junit", out.junit, "write the conditions as JUnit XML test cases (FILE.xml) for CI");
+  cmd->add_flag("--json", out.json, "JSON output");
+}
 
 void register_certify(CLI::App& app, CommandRunner& runner) {
   // The documented form is `fbverify --certify GAINS`; `fbverify certify GAINS` is the same.

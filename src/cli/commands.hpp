@@ -9,7 +9,9 @@
 
 #include "fbv/conditions/conditions.hpp"
 #include "fbv/constants/constants.hpp"
+#include "fbv/certify/sweep.hpp"
 #include "fbv/gains/gains.hpp"
+#include "fbv/report/result_file.hpp"
 
 namespace fbv::cli {
 
@@ -69,6 +71,18 @@ std::vector<CertifiedConstant> reused_constants(const std::string& file, const R
 // The model a gains file is for: `model_option` (--model) if given, else the file's `model:`.
 std::filesystem::path model_of_gains(const std::string& gains_file, const std::string& model_option);
 
+// What a verdict writes, as --certify does (`merge` writes the same): --json-out, --cert,
+// --report, --junit, --json. Checked before the search (formats, folders) so that a mistyped
+// name does not cost it; written after with the exit code of the verdict (0, 1 or 2).
+struct VerdictOutputs {
+  std::string json_out, cert, report, junit;
+  bool json = false;
+};
+void add_verdict_output_options(CLI::App* cmd, VerdictOutputs& out);
+void check_verdict_outputs(const VerdictOutputs& out);
+int write_verdict_outputs(const GainsVerdict& v, const Gains& gains, const RobotModel& robot,
+                          const report::ResultSearch& search, const VerdictOutputs& out);
+
 // One registration per command file.
 void register_selftest(CLI::App& app, CommandRunner& runner);
 void register_info(CLI::App& app, CommandRunner& runner);
@@ -81,5 +95,6 @@ void register_tune(CLI::App& app, CommandRunner& runner);
 void register_region(CLI::App& app, CommandRunner& runner);
 void register_export_mjcf(CLI::App& app, CommandRunner& runner);
 void register_simulate(CLI::App& app, CommandRunner& runner);
+void register_shard(CLI::App& app, CommandRunner& runner);
 
 }  // namespace fbv::cli
