@@ -94,19 +94,20 @@ fbv_layer(problems DEPENDS dynamics bnb LINK nlohmann_json::nlohmann_json fmt::f
 fbv_layer(constants DEPENDS problems search LINK fmt::fmt)
 fbv_layer(conditions DEPENDS problems gains LINK nlohmann_json::nlohmann_json fmt::fmt OpenSSL::Crypto)
 fbv_layer(certify DEPENDS conditions constants)
+fbv_layer(shard DEPENDS certify LINK fmt::fmt nlohmann_json::nlohmann_json)
 fbv_layer(checker DEPENDS conditions LINK ${FBV_MPFI_LIBRARIES})
 fbv_layer(region DEPENDS certify)
 fbv_layer(report DEPENDS region)
 # Not exported: a consumer would have to repeat the repair of mujoco::mujoco's include dirs above.
 fbv_layer(simulate NOT_EXPORTED DEPENDS region report LINK mujoco::mujoco TBB::tbb)
-fbv_layer(cli PROGRAM fbverify DEPENDS checker simulate LINK CLI11::CLI11)
+fbv_layer(cli PROGRAM fbverify DEPENDS checker simulate shard LINK CLI11::CLI11)
 target_include_directories(fbverify PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 fbv_write_layer_table(${CMAKE_CURRENT_BINARY_DIR}/layers.txt)
 fbv_write_link_closure(fbv_checker ${CMAKE_CURRENT_BINARY_DIR}/checker-links.txt)
 include(Install)
 # Everything but the command line, for the tests, fuzzers and benchmarks.
 add_library(fbv INTERFACE)
-target_link_libraries(fbv INTERFACE fbv_checker fbv_simulate)
+target_link_libraries(fbv INTERFACE fbv_checker fbv_simulate fbv_shard)
 
 if(FBV_BUILD_TESTS)
   enable_testing()
