@@ -142,23 +142,25 @@ TEST(BranchAndBound, CoverIsACompleteTree) {
 }
 
 // One piece of a problem searched with another piece's witness value as the incumbent (a shard
-// of `run-shard`): the bowl's maximum 1 lies outside the piece x0 <= 0, whose own maximum is
-// 1 - 4 * 0.09 at (0, -0.2). Knowing 1 is reached elsewhere, the piece needs no tight bound of
-// its own: it stops as soon as its upper bound is below 1, and still reports its own witness.
+// of `run-shard`): the waves' global maximum (x ~ 3 pi / 2) lies outside the piece x <= 0, whose
+// own maximum is about 0.984. Knowing the larger value is reached elsewhere, the piece needs no
+// tight bound of its own: it stops once its bound is below it, and still reports its own witness.
 TEST(BranchAndBound, AnIncumbentStopsAPieceEarlierAndKeepsItsOwnLowerBound) {
-  auto obj = make_objective(kBowl, 2);
-  const Box piece = box2(-1, 0, -1, 1);
-  const double piece_maximum = 1.0 - 4.0 * 0.09;
+  auto obj = make_objective(kWaves, 2);
+  const Box piece = box2(-7, 0, -7, 7);
   Options o;
   o.relative_gap = 1e-9;
+  o.max_boxes = 100'000;
   const Result alone = maximize(obj, piece, o);
-  o.incumbent = 1.0;
+  o.incumbent = waves_maximum();
   const Result shared = maximize(obj, piece, o);
-  EXPECT_LT(shared.boxes, alone.boxes);
-  EXPECT_LE(shared.lower, piece_maximum);
-  EXPECT_GE(shared.upper, piece_maximum);
-  EXPECT_LT(shared.lower, *o.incumbent);  // its own witness, not the incumbent
-  EXPECT_LE(shared.upper, 1.0 + 1e-12);
+  EXPECT_LT(shared.boxes, alone.boxes / 10);
+  EXPECT_EQ(shared.status, Status::kGapReached);
+  EXPECT_LE(shared.lower, alone.upper);  // its own witness, within the piece's maximum
+  EXPECT_GE(shared.upper, alone.lower);
+  EXPECT_LT(shared.upper, *o.incumbent);
+  EXPECT_NEAR(shared.lower, kWaves(std::vector<double>(shared.witness)), 1e-12);  // f at its own witness
+  EXPECT_GT(shared.lower, 0.9);
   std::size_t leaves = 0;
   double largest = -std::numeric_limits<double>::infinity();
   for_each_leaf(shared.cover, [&](const Box& leaf, double bound) {
@@ -170,18 +172,22 @@ TEST(BranchAndBound, AnIncumbentStopsAPieceEarlierAndKeepsItsOwnLowerBound) {
   EXPECT_EQ(largest, shared.upper);
 }
 
-// minimize() takes the incumbent in terms of f too: a value the minimum is known to reach.
+// minimize() takes the incumbent in terms of f too: a value the minimum is known to reach. The
+// waves are odd, so their minimum is -waves_maximum(), at x ~ -3 pi / 2, outside the piece x >= 0.
 TEST(BranchAndBound, MinimizeTakesTheIncumbentInTermsOfF) {
-  auto obj = make_objective(kBowl, 2);
-  const Box piece = box2(0, 1, -1, 1);  // the bowl's minimum on the square is at (-1, 1), not here
+  auto obj = make_objective(kWaves, 2);
+  const Box piece = box2(0, 7, -7, 7);
   Options o;
   o.relative_gap = 1e-9;
+  o.max_boxes = 100'000;
   const Result alone = minimize(obj, piece, o);
-  o.incumbent = 1.0 - 4.0 * (1.69 + 1.44);
+  o.incumbent = -waves_maximum();
   const Result shared = minimize(obj, piece, o);
-  EXPECT_LT(shared.boxes, alone.boxes);
-  EXPECT_GT(shared.upper, *o.incumbent);
-  EXPECT_GE(shared.lower, *o.incumbent - 1e-12);
+  EXPECT_LT(shared.boxes, alone.boxes / 10);
+  EXPECT_GT(shared.lower, *o.incumbent);
+  EXPECT_GE(shared.upper, alone.lower);
+  EXPECT_NEAR(shared.upper, kWaves(std::vector<double>(shared.witness)), 1e-12);
+  EXPECT_LT(shared.upper, -0.9);
 }
 
 }  // namespace
