@@ -5,13 +5,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <set>
 
 #include <nlohmann/json.hpp>
 
 #include "fbv/io/input_error.hpp"
 #include "fbv/io/input_file.hpp"
+#include "fbv/io/json_file.hpp"
 #include "fbv/io/output_file.hpp"
 #include "fbv/version.hpp"
 
@@ -31,11 +30,7 @@ using Json = nlohmann::ordered_json;
 // ---- writing -------------------------------------------------------------------------------
 
 // Doubles as C99 hex floats: exact, and able to say "inf".
-std::string hex(double x) {
-  char t[40];
-  std::snprintf(t, sizeof t, "%a", x);
-  return t;
-}
+std::string hex(double x) { return exact_hex(x); }
 Json hex_pair(double lo, double hi) { return Json::array({hex(lo), hex(hi)}); }
 Json hex_interval(const Interval& x) { return hex_pair(x.lower(), x.upper()); }
 
@@ -70,9 +65,10 @@ class Reader {
  public:
   explicit Reader(const std::filesystem::path& file) : file_(file) {}
 
+  static constexpr const char* kAdvice =
+      " (docs/certificate-format.md; a certificate is written by `fbverify --certify GAINS --cert FILE`)";
   [[noreturn]] void fail(const std::string& path, const std::string& message) const {
-    throw InputError({file_.string(), 0, 0, path.empty() ? "" : "field `" + path + "`"},
-                     message + " (docs/certificate-format.md; a certificate is written by `fbverify --certify GAINS --cert FILE`)");
+    throw InputError({file_.string(), 0, 0, path.empty() ? "" : "field `" + path + "`"}, message + kAdvice);
   }
 
   // An object with exactly these keys.
@@ -105,13 +101,8 @@ class Reader {
   // An exact double written as a C99 hex float ("0x1.8p+1", "-0x0p+0"), or +-inf.
   double number(const Field& f) const {
     const std::string s = text(f);
-    const std::size_t sign = !s.empty() && s[0] == '-';
-    if (s == "inf" || s == "-inf") return sign ? -INFINITY : INFINITY;
-    if (s.compare(sign, 2, "0x") != 0) fail(f.path, "`" + s + "` is not a hexadecimal double such as 0x1.8p+1");
-    char* end = nullptr;
-    const double x = std::strtod(s.c_str(), &end);
-    if (end != s.c_str() + s.size() || std::isnan(x)) fail(f.path, "`" + s + "` is not a hexadecimal double such as 0x1.8p+1");
-    return x;
+    if (const auto x = parse_exact_hex(s)) return *x;
+    fail(f.path, "`" + s + "` is not a hexadecimal double such as 0x1.8p+1");
   }
   Interval interval(const Field& f) const {
     if (!f.j.is_array() || f.j.size() != 2) fail(f.path, "expected [lower, upper]");
@@ -246,33 +237,6 @@ class Reader {
   std::filesystem::path file_;
 };
 
-// nlohmann keeps the last of two equal keys without a word: a certificate with `"verdict"`
-// twice would be read one way here and maybe another elsewhere. The parser's callback sees
-// every key, so each object's keys are tracked and a repeated one refused.
-Json parse_without_duplicate_keys(const std::string& text, const Reader& reader) {
-  std::vector<std::set<std::string>> open;
-  std::string duplicate;
-  const Json::parser_callback_t callback = [&](int, Json::parse_event_t event, Json& parsed) {
-    switch (event) {
-      case Json::parse_event_t::object_start: open.emplace_back(); break;
-      case Json::parse_event_t::object_end: open.pop_back(); break;
-      case Json::parse_event_t::key:
-        if (!open.back().insert(parsed.get<std::string>()).second && duplicate.empty()) duplicate = parsed.get<std::string>();
-        break;
-      default: break;
-    }
-    return true;
-  };
-  Json j;
-  try {
-    j = Json::parse(text, callback);
-  } catch (const Json::exception& e) {
-    reader.fail("", std::string("not JSON: ") + e.what());
-  }
-  if (!duplicate.empty()) reader.fail("", "the key `" + duplicate + "` appears twice in one object");
-  return j;
-}
-
 std::string relative_to(const std::filesystem::path& file, const std::filesystem::path& folder) {
   return std::filesystem::relative(std::filesystem::absolute(file), std::filesystem::absolute(folder)).generic_string();
 }
@@ -301,7 +265,7 @@ Certificate CertificateFile::read(const std::filesystem::path& file) {
   const Reader reader(file);
   const std::string text = read_input_file(file, kMaxCertificateFileBytes, "certificate");
   try {
-    return reader.certificate(parse_without_duplicate_keys(text, reader));
+    return reader.certificate(parse_json_without_duplicate_keys(text, file, Reader::kAdvice));
   } catch (const Json::exception& e) {  // out-of-range indices and the like: still a field error
     reader.fail("", std::string("malformed certificate: ") + e.what());
   }

@@ -1,8 +1,5 @@
 #include "fbv/shard/shard_file.hpp"
 
-#include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <initializer_list>
 
 #include <nlohmann/json.hpp>
@@ -20,11 +17,7 @@ using Json = nlohmann::ordered_json;
 
 // ---- writing -------------------------------------------------------------------------------
 
-std::string hex(double x) {
-  char t[40];
-  std::snprintf(t, sizeof t, "%a", x);
-  return t;
-}
+std::string hex(double x) { return exact_hex(x); }
 Json hex_array(const std::vector<double>& xs) {
   Json j = Json::array();
   for (double x : xs) j.push_back(hex(x));
@@ -93,9 +86,10 @@ class Reader {
  public:
   explicit Reader(const std::filesystem::path& file) : file_(file) {}
 
+  static constexpr const char* kAdvice =
+      " (docs/scale-out.md; jobs are written by `fbverify plan-shards`, parts by `fbverify run-shard`)";
   [[noreturn]] void fail(const std::string& path, const std::string& message) const {
-    throw InputError({file_.string(), 0, 0, path.empty() ? "" : "field `" + path + "`"},
-                     message + " (docs/scale-out.md; jobs are written by `fbverify plan-shards`, parts by `fbverify run-shard`)");
+    throw InputError({file_.string(), 0, 0, path.empty() ? "" : "field `" + path + "`"}, message + kAdvice);
   }
   void keys(const Field& f, std::initializer_list<const char*> expected) const {
     if (!f.j.is_object()) fail(f.path, "expected an object");
@@ -127,12 +121,8 @@ class Reader {
   }
   double number(const Field& f) const {
     const std::string s = text(f);
-    const std::size_t sign = !s.empty() && s[0] == '-';
-    if (s == "inf" || s == "-inf") return sign ? -INFINITY : INFINITY;
-    char* end = nullptr;
-    const double x = s.compare(sign, 2, "0x") == 0 ? std::strtod(s.c_str(), &end) : NAN;
-    if (end != s.c_str() + s.size() || std::isnan(x)) fail(f.path, "`" + s + "` is not a hexadecimal double such as 0x1.8p+1");
-    return x;
+    if (const auto x = parse_exact_hex(s)) return *x;
+    fail(f.path, "`" + s + "` is not a hexadecimal double such as 0x1.8p+1");
   }
   std::vector<double> numbers(const Field& f) const {
     std::vector<double> xs;
@@ -242,8 +232,7 @@ class Reader {
   }
 
   Json parse() const {
-    return parse_json_without_duplicate_keys(read_input_file(file_, kMaxCertificateFileBytes, "shard file"), file_,
-                                             "a job of `fbverify plan-shards` or a part of `fbverify run-shard`");
+    return parse_json_without_duplicate_keys(read_input_file(file_, kMaxCertificateFileBytes, "shard file"), file_, kAdvice);
   }
 
   template <class Read>

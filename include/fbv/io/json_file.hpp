@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -14,10 +15,17 @@ namespace fbv {
 nlohmann::json read_json_file(const std::filesystem::path& file, std::size_t max_bytes, const std::string& what,
                               const std::string& expected);
 
-// Parses `text` (read from `file`) refusing a key repeated in one object, which nlohmann would
-// resolve silently to the last: an InputError naming the file and the key, or what was expected
-// when the text is not JSON. For formats read strictly (the shard job and part files).
+// Parses `text` (read from `file`) refusing a key repeated in one object: nlohmann keeps the last
+// of two equal keys without a word, so a file with `"verdict"` twice would be read one way here
+// and maybe another elsewhere. An InputError naming the file, "not JSON: ..." or "the key `k`
+// appears twice in one object", then `advice`. For the formats read strictly (certificates, the
+// shard files).
 nlohmann::ordered_json parse_json_without_duplicate_keys(const std::string& text, const std::filesystem::path& file,
-                                                         const std::string& expected);
+                                                         const std::string& advice);
+
+// Doubles as the strict formats write them: C99 hex floats ("0x1.8p+1", exact) or "inf", "-inf".
+std::string exact_hex(double x);
+// nullopt unless `text` is such a number (NaN is not).
+std::optional<double> parse_exact_hex(const std::string& text);
 
 }  // namespace fbv
