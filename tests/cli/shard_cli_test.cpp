@@ -66,6 +66,23 @@ TEST_F(ShardCli, TheMergeGivesTheSingleRunsVerdictAndACertificateCheckReplays) {
   EXPECT_EQ(without_seconds(read_all(again)), without_seconds(read_all(part(1))));
 }
 
+// merge takes the workers' leaf bounds as they are (re-evaluating them is check's replay): a part
+// with a forged one merges, and its certificate is rejected by check.
+TEST_F(ShardCli, AForgedLeafBoundMergesButItsCertificateIsRejected) {
+  std::string text = read_all(part(1));
+  const auto bounds = text.find("\"leaf_bounds\"");
+  ASSERT_NE(bounds, std::string::npos);
+  const auto first = text.find('"', text.find('[', bounds)), end = text.find('"', first + 1);
+  text.replace(first, end - first + 1, "\"0x1p-20\"");
+  const fs::path forged = dir_->path() / "parts/forged.json", cert = dir_->path() / "forged.cert.json";
+  std::ofstream(forged) << text;
+  const test::Run merged = run_fbverify(*dir_, "merge " + quoted(part(0)) + " " + quoted(forged) + " --cert " + quoted(cert));
+  ASSERT_NE(merged.exit_code, exit_code::kBadInput) << merged.err;
+  const test::Run check = run_fbverify(*dir_, "check " + quoted(cert));
+  EXPECT_EQ(check.exit_code, exit_code::kCertificateRejected) << check.out;
+  EXPECT_NE(check.out.find("recorded leaf bounds differ from the re-evaluated ones"), std::string::npos) << check.out;
+}
+
 TEST_F(ShardCli, AMissingPartIsRefusedNamingItsPiecesAndShard) {
   expect_bad_input(run_fbverify(*dir_, "merge " + quoted(part(0))), "merge: lambda_max_H",
                    "pieces 1, 3 missing (shard 1's part)");
