@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -138,6 +139,55 @@ TEST(BranchAndBound, CoverIsACompleteTree) {
   EXPECT_EQ(leaves, internal + 1);
   EXPECT_EQ(leaves, r.cover.leaf_bound.size());
   for (double b : r.cover.leaf_bound) EXPECT_LE(b, r.upper);
+}
+
+// One piece of a problem searched with another piece's witness value as the incumbent (a shard
+// of `run-shard`): the waves' global maximum (x ~ 3 pi / 2) lies outside the piece x <= 0, whose
+// own maximum is about 0.984. Knowing the larger value is reached elsewhere, the piece needs no
+// tight bound of its own: it stops once its bound is below it, and still reports its own witness.
+TEST(BranchAndBound, AnIncumbentStopsAPieceEarlierAndKeepsItsOwnLowerBound) {
+  auto obj = make_objective(kWaves, 2);
+  const Box piece = box2(-7, 0, -7, 7);
+  Options o;
+  o.relative_gap = 1e-9;
+  o.max_boxes = 100'000;
+  const Result alone = maximize(obj, piece, o);
+  o.incumbent = waves_maximum();
+  const Result shared = maximize(obj, piece, o);
+  EXPECT_LT(shared.boxes, alone.boxes / 10);
+  EXPECT_EQ(shared.status, Status::kGapReached);
+  EXPECT_LE(shared.lower, alone.upper);  // its own witness, within the piece's maximum
+  EXPECT_GE(shared.upper, alone.lower);
+  EXPECT_LT(shared.upper, *o.incumbent);
+  EXPECT_NEAR(shared.lower, kWaves(std::vector<double>(shared.witness)), 1e-12);  // f at its own witness
+  EXPECT_GT(shared.lower, 0.9);
+  std::size_t leaves = 0;
+  double largest = -std::numeric_limits<double>::infinity();
+  for_each_leaf(shared.cover, [&](const Box& leaf, double bound) {
+    ++leaves;
+    largest = std::max(largest, bound);
+    EXPECT_GE(bound, obj.estimate(midpoint(leaf)) - 1e-12);  // still a bound of f on its leaf
+  });
+  EXPECT_EQ(leaves, shared.cover.leaf_bound.size());
+  EXPECT_EQ(largest, shared.upper);
+}
+
+// minimize() takes the incumbent in terms of f too: a value the minimum is known to reach. The
+// waves are odd, so their minimum is -waves_maximum(), at x ~ -3 pi / 2, outside the piece x >= 0.
+TEST(BranchAndBound, MinimizeTakesTheIncumbentInTermsOfF) {
+  auto obj = make_objective(kWaves, 2);
+  const Box piece = box2(0, 7, -7, 7);
+  Options o;
+  o.relative_gap = 1e-9;
+  o.max_boxes = 100'000;
+  const Result alone = minimize(obj, piece, o);
+  o.incumbent = -waves_maximum();
+  const Result shared = minimize(obj, piece, o);
+  EXPECT_LT(shared.boxes, alone.boxes / 10);
+  EXPECT_GT(shared.lower, *o.incumbent);
+  EXPECT_GE(shared.upper, alone.lower);
+  EXPECT_NEAR(shared.upper, kWaves(std::vector<double>(shared.witness)), 1e-12);
+  EXPECT_LT(shared.upper, -0.9);
 }
 
 }  // namespace
