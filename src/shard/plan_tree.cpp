@@ -40,6 +40,10 @@ void preorder(const std::vector<Node>& nodes, Visit visit) {
 
 PlanTree plan_tree(const bnb::Box& domain, std::size_t pieces) {
   if (pieces == 0) throw std::invalid_argument("plan_tree: at least one piece");
+  // A midpoint is rounded in the mode in force, and the search and the checker bisect under
+  // round-upward: cut in another mode, a piece differs from the box the replay rebuilds by an ulp
+  // (from 33 pieces on for the planar model), and the merged cover does not replay.
+  RoundingScope rounding;
   std::vector<Node> nodes{{domain}};
   for (std::size_t leaves = 1; leaves < pieces; ++leaves) {
     std::size_t chosen = 0;

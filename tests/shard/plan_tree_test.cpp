@@ -55,6 +55,31 @@ TEST(PlanTree, IsDeterministicAndCutsTheWidestLeafFirstInPreorder) {
   EXPECT_THROW(plan_tree({Interval(1, 1)}, 2), std::invalid_argument);
 }
 
+// The pieces are the boxes a replay of the plan's splits rebuilds under round-upward, as
+// `fbverify check` does, even when the plan is made outside a rounding scope. The ends of
+// [-pi, pi] make the midpoints inexact deep in the tree (the planar model's merged covers did
+// not replay from 33 pieces on).
+TEST(PlanTree, PiecesAreTheBoxesAReplayRebuilds) {
+  const bnb::Box domain = {Interval(-3.141592653589793, 3.141592653589793), Interval(-1.4, 1.4), Interval(-0.1, 0.3)};
+  const PlanTree plan = plan_tree(domain, 128);
+  RoundingScope rounding;
+  std::vector<bnb::Box> stack{domain};
+  std::size_t piece = 0;
+  for (const std::int16_t split : plan.splits) {
+    bnb::Box box = stack.back();
+    stack.pop_back();
+    if (split < 0) {
+      EXPECT_EQ(box, plan.pieces[piece]) << "piece " << piece;
+      ++piece;
+      continue;
+    }
+    auto [left, right] = bnb::bisect(box, split);
+    stack.push_back(right);
+    stack.push_back(left);
+  }
+  EXPECT_EQ(piece, 128u);
+}
+
 const auto kWave = [](auto x) { return sin(x[0] * 3.0) * cos(x[1]) + x[0] * 0.1; };
 
 // What `fbverify check` does to a cover: every node re-evaluated, its bound the tighter of its
