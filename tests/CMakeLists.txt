@@ -100,3 +100,8 @@ set_tests_properties(Version.NamesTheCommit PROPERTIES PASS_REGULAR_EXPRESSION "
 # The CI gate of action.yml and ci/fbverify.gitlab-ci.yml (scripts/ci-gate.sh), on the planar model.
 add_test(NAME CiGate.RunsEveryFileAndFailsOnTheFirstNonPass
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/ci_gate_test.sh $<TARGET_FILE:fbverify> ${PROJECT_SOURCE_DIR})
+
+# The GNU parallel recipe of docs/scale-out.md (ci/scale-out/gnu-parallel.sh): 8 shards, merged,
+# the same verdict as the single run, and the merged certificate replays.
+add_test(NAME ScaleOut.GnuParallelRecipeMatchesTheSingleRun
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/scale_out_test.sh $<TARGET_FILE:fbverify> ${PROJECT_SOURCE_DIR})
