@@ -12,6 +12,7 @@
 #include "fbv/io/input_file.hpp"
 #include "fbv/io/json_file.hpp"
 #include "fbv/io/output_file.hpp"
+#include "fbv/io/strict_json.hpp"
 #include "fbv/version.hpp"
 
 namespace fbv {
@@ -55,61 +56,17 @@ Json cover_json(const CertificateConstant& c) {
 
 // ---- reading ---------------------------------------------------------------------------------
 
-// A JSON value with the path of fields that leads to it, for messages.
-struct Field {
-  const Json& j;
-  std::string path;
-};
+using Field = JsonField;
 
-class Reader {
+class Reader : public StrictJsonReader {
  public:
-  explicit Reader(const std::filesystem::path& file) : file_(file) {}
-
   static constexpr const char* kAdvice =
       " (docs/certificate-format.md; a certificate is written by `fbverify --certify GAINS --cert FILE`)";
-  [[noreturn]] void fail(const std::string& path, const std::string& message) const {
-    throw InputError({file_.string(), 0, 0, path.empty() ? "" : "field `" + path + "`"}, message + kAdvice);
-  }
+  explicit Reader(const std::filesystem::path& file)
+      : StrictJsonReader(file, kAdvice,
+                         ": a certificate of format " + std::to_string(kCertificateFormatVersion) +
+                             " has none; it was edited or written by another tool") {}
 
-  // An object with exactly these keys.
-  void keys(const Field& f, std::initializer_list<const char*> expected) const {
-    if (!f.j.is_object()) fail(f.path, "expected an object");
-    for (const char* k : expected)
-      if (!f.j.contains(k)) fail(f.path, std::string("missing field `") + k + "`");
-    for (const auto& [k, v] : f.j.items()) {
-      bool known = false;
-      for (const char* e : expected) known = known || k == e;
-      if (!known) fail(f.path, "unknown field `" + k + "`: a certificate of format " + std::to_string(kCertificateFormatVersion) +
-                                   " has none; it was edited or written by another tool");
-    }
-  }
-  Field at(const Field& f, const char* key) const { return {f.j.at(key), f.path.empty() ? key : f.path + "." + key}; }
-  Field at(const Field& f, std::size_t i) const { return {f.j.at(i), f.path + "[" + std::to_string(i) + "]"}; }
-
-  std::string text(const Field& f) const {
-    if (!f.j.is_string()) fail(f.path, "expected a string");
-    return f.j.get<std::string>();
-  }
-  bool boolean(const Field& f) const {
-    if (!f.j.is_boolean()) fail(f.path, "expected true or false");
-    return f.j.get<bool>();
-  }
-  const Json& array(const Field& f) const {
-    if (!f.j.is_array()) fail(f.path, "expected an array");
-    return f.j;
-  }
-  // An exact double written as a C99 hex float ("0x1.8p+1", "-0x0p+0"), or +-inf.
-  double number(const Field& f) const {
-    const std::string s = text(f);
-    if (const auto x = parse_exact_hex(s)) return *x;
-    fail(f.path, "`" + s + "` is not a hexadecimal double such as 0x1.8p+1");
-  }
-  Interval interval(const Field& f) const {
-    if (!f.j.is_array() || f.j.size() != 2) fail(f.path, "expected [lower, upper]");
-    const double lo = number(at(f, std::size_t{0})), hi = number(at(f, std::size_t{1}));
-    if (!(lo <= hi)) fail(f.path, "lower end above the upper end");
-    return Interval(lo, hi);
-  }
   Sense sense(const Field& f) const {
     const std::string s = text(f);
     if (s == "supremum") return Sense::kSupremum;
@@ -232,9 +189,6 @@ class Reader {
     c.verdict = verdict(at(r, "verdict"));
     return c;
   }
-
- private:
-  std::filesystem::path file_;
 };
 
 std::string relative_to(const std::filesystem::path& file, const std::filesystem::path& folder) {

@@ -8,6 +8,7 @@
 #include "fbv/io/input_file.hpp"
 #include "fbv/io/json_file.hpp"
 #include "fbv/io/output_file.hpp"
+#include "fbv/io/strict_json.hpp"
 
 namespace fbv::shard {
 
@@ -77,58 +78,14 @@ Json result_json(const PieceResult& p) {
 
 // ---- reading ---------------------------------------------------------------------------------
 
-struct Field {
-  const Json& j;
-  std::string path;
-};
+using Field = JsonField;
 
-class Reader {
+class Reader : public StrictJsonReader {
  public:
-  explicit Reader(const std::filesystem::path& file) : file_(file) {}
-
   static constexpr const char* kAdvice =
       " (docs/scale-out.md; jobs are written by `fbverify plan-shards`, parts by `fbverify run-shard`)";
-  [[noreturn]] void fail(const std::string& path, const std::string& message) const {
-    throw InputError({file_.string(), 0, 0, path.empty() ? "" : "field `" + path + "`"}, message + kAdvice);
-  }
-  void keys(const Field& f, std::initializer_list<const char*> expected) const {
-    if (!f.j.is_object()) fail(f.path, "expected an object");
-    for (const char* k : expected)
-      if (!f.j.contains(k)) fail(f.path, std::string("missing field `") + k + "`");
-    for (const auto& [k, v] : f.j.items()) {
-      bool known = false;
-      for (const char* e : expected) known = known || k == e;
-      if (!known) fail(f.path, "unknown field `" + k + "`");
-    }
-  }
-  Field at(const Field& f, const char* key) const { return {f.j.at(key), f.path.empty() ? key : f.path + "." + key}; }
-  Field at(const Field& f, std::size_t i) const { return {f.j.at(i), f.path + "[" + std::to_string(i) + "]"}; }
-  std::string text(const Field& f) const {
-    if (!f.j.is_string()) fail(f.path, "expected a string");
-    return f.j.get<std::string>();
-  }
-  bool boolean(const Field& f) const {
-    if (!f.j.is_boolean()) fail(f.path, "expected true or false");
-    return f.j.get<bool>();
-  }
-  std::size_t count(const Field& f) const {
-    if (!f.j.is_number_unsigned()) fail(f.path, "expected a whole number >= 0");
-    return f.j.get<std::size_t>();
-  }
-  std::size_t size(const Field& f) const {
-    if (!f.j.is_array()) fail(f.path, "expected an array");
-    return f.j.size();
-  }
-  double number(const Field& f) const {
-    const std::string s = text(f);
-    if (const auto x = parse_exact_hex(s)) return *x;
-    fail(f.path, "`" + s + "` is not a hexadecimal double such as 0x1.8p+1");
-  }
-  std::vector<double> numbers(const Field& f) const {
-    std::vector<double> xs;
-    for (std::size_t i = 0; i < size(f); ++i) xs.push_back(number(at(f, i)));
-    return xs;
-  }
+  explicit Reader(const std::filesystem::path& file) : StrictJsonReader(file, kAdvice) {}
+  std::size_t size(const Field& f) const { return array(f).size(); }
   ConstantId constant_id(const Field& f) const {
     const std::string s = text(f);
     if (const auto id = constant_id_of(s)) return *id;
@@ -152,7 +109,7 @@ class Reader {
     else
       keys(r, {"format", "format_version", "kind", "tool_version", "inputs", "assume_integral", "shards", "shard", "pieces",
                "budget", "constants"});
-    const std::filesystem::path folder = std::filesystem::absolute(folder_of(file_));
+    const std::filesystem::path folder = std::filesystem::absolute(folder_of(file()));
     const auto resolve = [&](const std::string& p) { return (folder / p).lexically_normal(); };
     ShardJob job;
     job.tool_version = text(at(r, "tool_version"));
@@ -232,7 +189,7 @@ class Reader {
   }
 
   Json parse() const {
-    return parse_json_without_duplicate_keys(read_input_file(file_, kMaxCertificateFileBytes, "shard file"), file_, kAdvice);
+    return parse_json_without_duplicate_keys(read_input_file(file(), kMaxCertificateFileBytes, "shard file"), file(), kAdvice);
   }
 
   template <class Read>
@@ -243,9 +200,6 @@ class Reader {
       fail("", std::string("malformed shard file: ") + e.what());
     }
   }
-
- private:
-  std::filesystem::path file_;
 };
 
 }  // namespace
