@@ -96,16 +96,6 @@ class Reader : public StrictJsonReader {
       if (s == to_string(v)) return v;
     fail(f.path, "expected \"certified\", \"not_certified\" or \"inconclusive\"");
   }
-  // [{name, value}, ...]: an ordered list of named doubles.
-  std::vector<std::pair<std::string, double>> named_values(const Field& f) const {
-    std::vector<std::pair<std::string, double>> out;
-    for (std::size_t i = 0; i < array(f).size(); ++i) {
-      const Field e = at(f, i);
-      keys(e, {"name", "value"});
-      out.emplace_back(text(at(e, "name")), number(at(e, "value")));
-    }
-    return out;
-  }
 
   bnb::Cover cover(const Field& f, std::vector<std::string>& coordinates) const {
     keys(f, {"coordinates", "minimizing", "domain", "splits", "leaf_bounds"});

@@ -63,4 +63,14 @@ Interval StrictJsonReader::interval(const JsonField& f) const {
   return Interval(lo, hi);
 }
 
+std::vector<std::pair<std::string, double>> StrictJsonReader::named_values(const JsonField& f) const {
+  std::vector<std::pair<std::string, double>> out;
+  for (std::size_t i = 0; i < array(f).size(); ++i) {
+    const JsonField e = at(f, i);
+    keys(e, {"name", "value"});
+    out.emplace_back(text(at(e, "name")), number(at(e, "value")));
+  }
+  return out;
+}
+
 }  // namespace fbv

@@ -161,12 +161,7 @@ class Reader : public StrictJsonReader {
     r.lower = number(at(e, "lower"));
     r.upper = number(at(e, "upper"));
     r.witness = numbers(at(e, "witness"));
-    const Field parameters = at(e, "witness_parameters");
-    for (std::size_t i = 0; i < size(parameters); ++i) {
-      const Field w = at(parameters, i);
-      keys(w, {"name", "value"});
-      r.witness_parameters.emplace_back(text(at(w, "name")), number(at(w, "value")));
-    }
+    r.witness_parameters = named_values(at(e, "witness_parameters"));
     const Field status = at(e, "status");
     const std::string s = text(status);
     if (s == bnb::to_string(bnb::Status::kGapReached))

@@ -10,6 +10,7 @@
 #include <initializer_list>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "fbv/core/interval.hpp"
@@ -41,6 +42,8 @@ class StrictJsonReader {
   double number(const JsonField& f) const;
   std::vector<double> numbers(const JsonField& f) const;
   Interval interval(const JsonField& f) const;  // [lower, upper], lower <= upper
+  // [{name, value}, ...]: an ordered list of named doubles.
+  std::vector<std::pair<std::string, double>> named_values(const JsonField& f) const;
 
   const std::filesystem::path& file() const { return file_; }
   const std::string& advice() const { return advice_; }
