@@ -100,14 +100,15 @@ fbv_layer(region DEPENDS certify)
 fbv_layer(report DEPENDS region)
 # Not exported: a consumer would have to repeat the repair of mujoco::mujoco's include dirs above.
 fbv_layer(simulate NOT_EXPORTED DEPENDS region report LINK mujoco::mujoco TBB::tbb)
-fbv_layer(cli PROGRAM fbverify DEPENDS checker simulate shard LINK CLI11::CLI11)
+fbv_layer(govern NOT_EXPORTED DEPENDS simulate LINK TBB::tbb)
+fbv_layer(cli PROGRAM fbverify DEPENDS checker govern shard LINK CLI11::CLI11)
 target_include_directories(fbverify PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 fbv_write_layer_table(${CMAKE_CURRENT_BINARY_DIR}/layers.txt)
 fbv_write_link_closure(fbv_checker ${CMAKE_CURRENT_BINARY_DIR}/checker-links.txt)
 include(Install)
 # Everything but the command line, for the tests, fuzzers and benchmarks.
 add_library(fbv INTERFACE)
-target_link_libraries(fbv INTERFACE fbv_checker fbv_simulate fbv_shard)
+target_link_libraries(fbv INTERFACE fbv_checker fbv_govern fbv_shard)
 
 if(FBV_BUILD_TESTS)
   enable_testing()

@@ -38,6 +38,7 @@ void register_commands(CLI::App& app) {
   register_export_mjcf(app, g_runner);
   register_simulate(app, g_runner);
   register_shard(app, g_runner);
+  register_govern(app, g_runner);
 }
 
 int run_selected(CLI::App& app) {

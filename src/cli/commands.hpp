@@ -96,5 +96,6 @@ void register_region(CLI::App& app, CommandRunner& runner);
 void register_export_mjcf(CLI::App& app, CommandRunner& runner);
 void register_simulate(CLI::App& app, CommandRunner& runner);
 void register_shard(CLI::App& app, CommandRunner& runner);
+void register_govern(CLI::App& app, CommandRunner& runner);
 
 }  // namespace fbv::cli

@@ -183,39 +183,14 @@ class EquilibriumNormObjective : public bnb::Objective {
     return x;
   }
 
-  // Krawczyk: with X = x~ +- delta (passive part; x_a exact), K(X) = x~ - Y r(x~) +
-  // (I - Y J(X)) (X - x~) inside the interior of X proves a unique zero of r(., x_a) in X.
+  // The Krawczyk box of x, when it lies inside the passive domain.
   std::optional<bnb::Box> krawczyk_box(const Eigen::VectorXd& x, double delta) const {
     RoundingScope rounding;
-    bnb::Box box(n_);
-    for (int i = 0; i < n_; ++i) {
-      const double r = i < np_ ? delta * (1.0 + std::fabs(x[i])) : 0.0;
-      box[i] = Interval(x[i] - r, x[i] + r);
-      if (i < np_ && !passive_[i].contains(box[i])) return std::nullopt;
-    }
-    using D = Dual<Interval, Eigen::Dynamic>;
-    VectorX<D> xd(n_);
-    for (int i = 0; i < n_; ++i) xd[i] = i < np_ ? D::variable(box[i], i, np_) : D(box[i]);
-    const VectorX<D> rx = residual<D>(robot_.rigid, xd);
-    VectorX<Interval> xc(n_);
-    for (int i = 0; i < n_; ++i) xc[i] = Interval(x[i]);
-    const VectorX<Interval> rc = residual<Interval>(robot_.rigid, xc);
-    Eigen::MatrixXd jm(np_, np_);
+    const auto proven = krawczyk_passive_equilibrium(robot_, x, delta);
+    if (!proven) return std::nullopt;
     for (int i = 0; i < np_; ++i)
-      for (int k = 0; k < np_; ++k) jm(i, k) = rx[i].is_constant() ? 0.0 : rx[i].gradient()[k].midpoint();
-    const Eigen::MatrixXd y = jm.inverse();
-    if (!y.allFinite()) return std::nullopt;
-    for (int i = 0; i < np_; ++i) {
-      Interval k = Interval(x[i]);
-      for (int j = 0; j < np_; ++j) {
-        k -= Interval(y(i, j)) * rc[j];
-        Interval m = Interval(i == j ? 1.0 : 0.0);
-        for (int l = 0; l < np_; ++l) m -= Interval(y(i, l)) * (rx[l].is_constant() ? Interval(0.0) : rx[l].gradient()[j]);
-        k += m * (box[j] - Interval(x[j]));
-      }
-      if (!(box[i].lower() < k.lower() && k.upper() < box[i].upper())) return std::nullopt;
-    }
-    return box;
+      if (!passive_[i].contains((*proven)[i])) return std::nullopt;
+    return bnb::Box(proven->data(), proven->data() + n_);
   }
 
   const RobotModel& robot_;

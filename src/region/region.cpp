@@ -440,18 +440,26 @@ double integral_term_from_zero_integrator(const RegionConstants& c, double norm_
 
 bool inside_region(const RegionResult& r, const Eigen::VectorXd& x_tilde, const Eigen::VectorXd& x_dot,
                    double integral_term) {
-  if (!r.guaranteed) return false;
   RoundingScope rounding;
+  return inside_region(r, x_tilde.cast<Interval>().eval(), x_dot.cast<Interval>().eval(), Interval(integral_term));
+}
+
+bool inside_region(const RegionResult& r, const IntervalVectorX& x_tilde, const IntervalVectorX& x_dot,
+                   const Interval& integral_term, double* bound) {
+  if (bound) *bound = std::numeric_limits<double>::infinity();
+  if (!r.guaranteed) return false;
   const int np = r.n_passive;
-  auto norm = [](const Eigen::VectorXd& v, int from, int count) {
+  auto norm = [](const IntervalVectorX& v, int from, int count) {
     Interval s(0.0);
-    for (int i = from; i < from + count; ++i) s += sqr(Interval(v[i]));
+    for (int i = from; i < from + count; ++i) s += sqr(v[i]);
     return sqrt(s);
   };
   const int na = static_cast<int>(x_tilde.size()) - np;
   const NormBox n{norm(x_tilde, 0, np), norm(x_tilde, np, na), norm(x_dot, 0, np), norm(x_dot, np, na)};
   if (n.xp.upper() > r.constants.passive_reach || n.xa.upper() > r.constants.active_reach) return false;
-  return (xi(r.xi_sound, n) + Interval(integral_term)).upper() < r.sound.level;
+  const double upper = (xi(r.xi_sound, n) + integral_term).upper();
+  if (bound) *bound = upper;
+  return upper < r.sound.level;
 }
 
 namespace {

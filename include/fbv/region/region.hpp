@@ -185,6 +185,11 @@ double integral_term_from_zero_integrator(const RegionConstants& c, double norm_
 // preloaded with K_I^{-1} g_a(x_d)). Always false when the region is not guaranteed.
 bool inside_region(const RegionResult& r, const Eigen::VectorXd& x_tilde, const Eigen::VectorXd& x_dot,
                    double integral_term = 0.0);
+// The same test on enclosures (x~ through an enclosed equilibrium, the integral term enclosed):
+// true only when it holds for every point of them. Returns the upper bound of xi_sound +
+// integral term in `bound` (+inf beyond the reaches). Needs a RoundingScope.
+bool inside_region(const RegionResult& r, const IntervalVectorX& x_tilde, const IntervalVectorX& x_dot,
+                   const Interval& integral_term, double* bound = nullptr);
 
 // Everything above for a model and gains, given the certified constants; the floors are
 // computed here (B&B over balls of the passive domain).
