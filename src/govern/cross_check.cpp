@@ -16,17 +16,18 @@ constexpr double kTraceSample = 1e-3;
 
 bool periodic(const Coordinate& c) { return c.range_source.rfind("continuous", 0) == 0; }
 
-// From `state`, the i-th set point held from its time to the next one's (the last to `end`),
-// the switch applied at each; W of the held set point at every step, the trace every
+// From `state` under `start_set_point`, the i-th set point held from its time to the next
+// one's (the last to `end`), the switch applied at each; W of the held set point at every step, the trace every
 // kTraceSample.
 MoveTrace replay(const RobotModel& robot, const MujocoModel& mujoco, const ReferenceGovernor& governor,
-                 ClosedLoopState state, const std::vector<GovernedSetPoint>& set_points, double end, double h) {
+                 ClosedLoopState state, const Eigen::VectorXd& start_set_point,
+                 const std::vector<GovernedSetPoint>& set_points, double end, double h) {
   MoveTrace out;
   const double level = governor.region().sound.level;
   const long sample_every = std::max(1L, std::lround(kTraceSample / h));
   long step = 0;
   for (std::size_t i = 0; i < set_points.size(); ++i) {
-    if (i > 0) state = governor.switched(state, set_points[i - 1].set_point, set_points[i].set_point);
+    state = governor.switched(state, i > 0 ? set_points[i - 1].set_point : start_set_point, set_points[i].set_point);
     const double until = i + 1 < set_points.size() ? set_points[i + 1].t : end;
     PidController c = governor.controller();
     c.target = set_points[i].set_point;
@@ -93,11 +94,11 @@ MoveComparison compare_move(const RobotModel& robot, const MujocoModel& mujoco, 
   const ClosedLoopState rest = governor.rest(start);
   m.schedule = governor.schedule(mujoco, rest, start, target, o.governor);
   if (m.schedule.reached())
-    m.governed = replay(robot, mujoco, governor, rest, m.schedule.set_points,
+    m.governed = replay(robot, mujoco, governor, rest, start, m.schedule.set_points,
                         m.schedule.time_reached + o.governor.settle_time, o.replay_time_step);
   const ClosedLoopState jumped = governor.switched(rest, start, target);
   m.step_check = governor.check(jumped, target);
-  m.step = replay(robot, mujoco, governor, jumped, {{0.0, target, 1.0, m.step_check.bound}}, o.step_duration,
+  m.step = replay(robot, mujoco, governor, jumped, target, {{0.0, target, 1.0, m.step_check.bound}}, o.step_duration,
                   o.replay_time_step);
   return m;
 }

@@ -141,6 +141,7 @@ GovernedSchedule ReferenceGovernor::schedule(const MujocoModel& mujoco, const Cl
     out.refused = "the starting state: " + start.why;
     return out;
   }
+  out.start_set_point = from_set_point;
   out.set_points.push_back({from.t, from_set_point, 0.0, start.bound});
   if (from_set_point == target) out.time_reached = from.t;
   const long steps_per_period = std::max(1L, std::lround(options.period / options.time_step));
@@ -200,6 +201,8 @@ GovernedSchedule ReferenceGovernor::schedule(const MujocoModel& mujoco, const Cl
       const Eigen::VectorXd next = fraction == 1 ? target : Eigen::VectorXd(r + fraction * (target - r));
       state = switched(state, r, next);
       r = next;
+      // A trajectory's times increase: a move at t = 0 replaces the starting set point.
+      if (out.set_points.back().t == state.t) out.set_points.pop_back();
       out.set_points.push_back({state.t, r, fraction, best.bound});
       if (r == target) out.time_reached = state.t;
     }

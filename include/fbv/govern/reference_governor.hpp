@@ -50,7 +50,8 @@ struct GovernedSetPoint {
 
 struct GovernedSchedule {
   std::string refused;  // empty when the schedule reaches the target
-  std::vector<GovernedSetPoint> set_points;  // the first is the starting set point at t = 0
+  Eigen::VectorXd start_set_point;           // the set point before the schedule
+  std::vector<GovernedSetPoint> set_points;  // increasing times; the first at the start
   std::vector<ClosedLoopState> predicted;    // the states the decisions were made from (kept ones)
   double time_reached = std::numeric_limits<double>::quiet_NaN();  // of the target's set point
   bool reached() const { return refused.empty(); }
