@@ -14,8 +14,6 @@ namespace {
 // Table II's settling times are read off samples 1 ms apart: finer than the 2% band moves.
 constexpr double kTraceSample = 1e-3;
 
-bool periodic(const Coordinate& c) { return c.range_source.rfind("continuous", 0) == 0; }
-
 // From `state` under `start_set_point`, the i-th set point held from its time to the next
 // one's (the last to `end`), the switch applied at each; W of the held set point at every step, the trace every
 // kTraceSample.
@@ -43,8 +41,8 @@ MoveTrace replay(const RobotModel& robot, const MujocoModel& mujoco, const Refer
       }
       const double w_over_level = w(s) / level;
       out.max_w = std::fmax(out.max_w, w_over_level);
-      for (int j = 0; j < robot.nq(); ++j)
-        out.left_domain = out.left_domain || !robot.coordinates[j].range.contains(s.x[j]);
+      for (int j = 0; j < robot.nq(); ++j)  // a continuous joint's range covers every angle
+        out.left_domain = out.left_domain || (!robot.coordinates[j].periodic() && !robot.coordinates[j].range.contains(s.x[j]));
       if ((i == 0 && k == 0) || (k > 0 && ++step % sample_every == 0)) {
         out.t.push_back(static_cast<double>(step) * h);
         out.w.push_back(w_over_level);
@@ -81,7 +79,7 @@ std::vector<Eigen::VectorXd> governed_targets(const RobotModel& robot, double ma
   for (auto& q : targets)
     for (int j = 0; j < robot.n_active; ++j) {
       const Coordinate& c = robot.coordinates[robot.n_passive + j];
-      if (periodic(c)) continue;
+      if (c.periodic()) continue;
       const double lo = c.range.lower(), hi = c.range.upper();
       q[j] = (lo + margin) + (q[j] - lo) / (hi - lo) * ((hi - margin) - (lo + margin));
     }

@@ -18,8 +18,6 @@ namespace {
 // 2^-40 of the remaining way: below any step a joint resolves.
 constexpr int kMaxHalvings = 40;
 
-bool periodic(const Coordinate& c) { return c.range_source.rfind("continuous", 0) == 0; }
-
 // x_p* of the arm at x_a, enclosed: Newton's method from the preloaded rest position, then
 // Krawczyk's test on growing boxes (as k_x's witnesses are proven).
 std::optional<IntervalVectorX> proven_equilibrium(const RobotModel& robot, const Eigen::VectorXd& x_a) {
@@ -62,7 +60,7 @@ std::string ReferenceGovernor::unusable(const Eigen::VectorXd& set_point) const 
   const int np = robot_.n_passive;
   for (int j = 0; j < robot_.n_active; ++j) {
     const Coordinate& c = robot_.coordinates[np + j];
-    if (periodic(c)) continue;
+    if (c.periodic()) continue;
     if (!(c.range.lower() + margin_ <= set_point[j] && set_point[j] <= c.range.upper() - margin_))
       return fmt::format("{} = {:.6g} is not at least {:.3g} inside its range [{:g}, {:g}] (the region's ||x~_a|| "
                          "extent): the arm could leave the domain D the region is proven on",

@@ -469,8 +469,6 @@ Interval eigen_range(const IntervalMatrixX& m) {
   return Interval::raw(b.min_lower, b.max_upper);
 }
 
-bool periodic(const Coordinate& c) { return c.range_source.rfind("continuous", 0) == 0; }
-
 // The largest ||x~_p|| that keeps x_p* + x~_p in the passive box for every equilibrium x_p*:
 // the equilibria lie in the leaves of k_x's cover that were not excluded (and within k_x of 0),
 // so per coordinate x_p* is in their hull; |x~_p,i| <= ||x~_p|| must fit between it and the box.
@@ -522,7 +520,7 @@ RegionConstants region_constants(const RobotModel& robot, const Gains& gains, co
     c.passive_reach = passive_reach(robot, report.get(kKx));
     for (int i = robot.n_passive; i < robot.nq(); ++i) {
       const Coordinate& co = robot.coordinates[i];
-      if (!periodic(co)) c.active_reach = std::fmin(c.active_reach, ((co.range.upper() - Interval(co.range.lower())) / Interval(2.0)).lower());
+      if (!co.periodic()) c.active_reach = std::fmin(c.active_reach, ((co.range.upper() - Interval(co.range.lower())) / Interval(2.0)).lower());
     }
   }
   // Floors: the constants' own ball ||x_p|| <= k_x, then balls reaching the passive domain's edge.

@@ -26,6 +26,8 @@ struct Coordinate {
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // for display; the model holds the enclosure
   Interval range;   // the domain D along this coordinate (outward-rounded doubles)
   std::string range_source;  // "model file", "URDF limit", "continuous joint: [-pi, pi]"
+  // A continuous joint: its range is one period, so every angle is in the domain.
+  bool periodic() const { return range_source.rfind("continuous", 0) == 0; }
 };
 
 struct LockedJoint {
