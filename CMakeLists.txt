@@ -44,6 +44,8 @@ find_library(MPFR_LIBRARY mpfr REQUIRED)
 find_library(GMP_LIBRARY gmp REQUIRED)
 set(FBV_MPFI_LIBRARIES ${MPFI_LIBRARY} ${MPFR_LIBRARY} ${GMP_LIBRARY})
 find_package(mujoco REQUIRED)
+# Ceres' Levenberg-Marquardt: the model-predictive planner of `simulate --planner mpc` (src/simulate/mpc_planner.cpp).
+find_package(Ceres REQUIRED)
 # Debian 12's libmujoco-dev exports /usr/include/libqhull_r/, which only libqhull-dev (not a
 # dependency; no public MuJoCo header needs it) provides: keep the include dirs that exist.
 get_target_property(mujoco_includes mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
@@ -99,7 +101,7 @@ fbv_layer(checker DEPENDS conditions LINK ${FBV_MPFI_LIBRARIES})
 fbv_layer(region DEPENDS certify)
 fbv_layer(report DEPENDS region)
 # Not exported: a consumer would have to repeat the repair of mujoco::mujoco's include dirs above.
-fbv_layer(simulate NOT_EXPORTED DEPENDS region report LINK mujoco::mujoco TBB::tbb)
+fbv_layer(simulate NOT_EXPORTED DEPENDS region report LINK mujoco::mujoco TBB::tbb Ceres::ceres)
 fbv_layer(cli PROGRAM fbverify DEPENDS checker simulate shard LINK CLI11::CLI11)
 target_include_directories(fbverify PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 fbv_write_layer_table(${CMAKE_CURRENT_BINARY_DIR}/layers.txt)

@@ -12,6 +12,7 @@ packages=(
   # runtime libraries libmpfi0, libmpfr6 and libgmp10 with them.
   libmpfr-dev libmpfi-dev libgmp-dev
   liborocos-kdl-dev libmujoco-dev libnlopt-dev
+  libceres-dev  # Levenberg-Marquardt of the model-predictive planner, src/simulate/mpc_planner.cpp
   jq  # scripts/simulation-docs.sh, scripts/paper-reproduction.sh, scripts/payload-docs.sh
   parallel  # ci/scale-out/gnu-parallel.sh, which a ctest runs
   clang-14 libclang-rt-14-dev  # scripts/fuzz.sh: libFuzzer and clang's sanitizer runtimes

@@ -41,6 +41,11 @@ ScenarioResult score(const RobotModel& robot, const Scenario& scenario, const st
     for (const auto& s : trajectory) t.push_back(s.t);
     for (int j = 0; j < robot.n_active; ++j)
       r.joints.push_back(step_response(t, column(trajectory, np + j), scenario.initial.x[np + j], scenario.target[j]));
+    r.base_settling_time = t.front();
+    for (int i = 0; i < np && r.base_settling_time; ++i) {
+      const auto settled = settling_time(t, column(trajectory, i), r.passive_equilibrium[i], kBaseSettlingBand);
+      r.base_settling_time = settled ? std::optional(std::max(*r.base_settling_time, *settled)) : std::nullopt;
+    }
   }
   if (keep_every > 0)
     for (std::size_t k = 0; k < trajectory.size(); ++k)
@@ -131,6 +136,8 @@ ExperimentSummary summarize(const RobotModel& robot, const std::vector<ScenarioR
   s.mean_peak_passive = s.max_peak_passive = Eigen::VectorXd::Zero(robot.n_passive);
   int settled = 0;
   for (const auto& r : results) {
+    if (r.base_settling_time) s.base_settling_time += *r.base_settling_time;
+    else ++s.base_unsettled;
     s.left_domain += r.left_domain;
     s.diverged += r.diverged;
     s.mean_peak_passive += r.peak_passive / static_cast<double>(results.size());
@@ -151,6 +158,8 @@ ExperimentSummary summarize(const RobotModel& robot, const std::vector<ScenarioR
     s.overshoot_percent /= s.responses;
   }
   s.settling_time = settled > 0 ? s.settling_time / settled : std::nan("");
+  const int base_settled = static_cast<int>(results.size()) - s.base_unsettled;
+  s.base_settling_time = base_settled > 0 ? s.base_settling_time / base_settled : std::nan("");
   return s;
 }
 

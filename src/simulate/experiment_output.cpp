@@ -9,14 +9,31 @@
 namespace fbv {
 namespace {
 
+nlohmann::json optional_number(double v) { return std::isnan(v) ? nlohmann::json() : nlohmann::json(v); }
+
+nlohmann::json planner_json(const std::optional<MpcOptions>& planner) {
+  if (!planner) return "none";
+  return {{"kind", "mpc"},
+          {"state_weight", planner->state_weight},
+          {"acceleration_weight", planner->acceleration_weight},
+          {"horizon", planner->horizon},
+          {"replan_period", planner->replan_period},
+          {"shape_terms", planner->shape_terms},
+          {"model_step", planner->model_step},
+          {"arrival_tolerance", planner->arrival_tolerance},
+          {"max_iterations", planner->max_iterations}};
+}
+
 nlohmann::json summary_json(const RobotModel& robot, const ExperimentSummary& s) {
   nlohmann::json j = {{"rms_error", s.rms_error},
-                      {"settling_time", std::isnan(s.settling_time) ? nlohmann::json() : nlohmann::json(s.settling_time)},
+                      {"settling_time", optional_number(s.settling_time)},
                       {"overshoot_percent", s.overshoot_percent},
                       {"responses", s.responses},
                       {"unsettled", s.unsettled},
                       {"left_domain", s.left_domain},
-                      {"diverged", s.diverged}};
+                      {"diverged", s.diverged},
+                      {"base_settling_time", optional_number(s.base_settling_time)},
+                      {"base_unsettled", s.base_unsettled}};
   for (int i = 0; i < robot.n_passive; ++i) {
     j["mean_peak_passive"][robot.coordinates[i].name] = s.mean_peak_passive[i];
     j["max_peak_passive"][robot.coordinates[i].name] = s.max_peak_passive[i];
@@ -52,11 +69,14 @@ nlohmann::json experiment_json(const RobotModel& robot, const ExperimentSettings
   j["duration"] = settings.duration;
   j["seed"] = settings.seed;
   j["integrator"] = "RK4";
+  j["planner"] = planner_json(settings.planner);
   j["summary"] = summary_json(robot, summary);
   j["moves"] = nlohmann::json::array();
   for (std::size_t k = 0; k < results.size(); ++k) {
     const auto& m = results[k];
-    nlohmann::json move = {{"diverged", m.diverged}, {"left_domain", m.left_domain}};
+    nlohmann::json move = {{"diverged", m.diverged},
+                           {"left_domain", m.left_domain},
+                           {"base_settling_time", m.base_settling_time ? nlohmann::json(*m.base_settling_time) : nlohmann::json()}};
     for (int i = 0; i < robot.nq(); ++i) move["start"][robot.coordinates[i].name] = scenarios[k].initial.x[i];
     for (int i = 0; i < np; ++i) {
       move["passive_equilibrium"][robot.coordinates[i].name] = m.passive_equilibrium[i];

@@ -6,6 +6,21 @@
 
 namespace fbv {
 
+std::optional<double> settling_time(std::span<const double> t, std::span<const double> x, double final, double tolerance) {
+  // The last sample outside the band; the response settles where |e| crosses into it after that.
+  const std::size_t n = t.size();
+  std::size_t last_outside = n;
+  for (std::size_t k = n; k-- > 0;)
+    if (std::fabs(x[k] - final) > tolerance) {
+      last_outside = k;
+      break;
+    }
+  if (last_outside == n) return t[0];
+  if (last_outside + 1 == n) return std::nullopt;
+  const double a = std::fabs(x[last_outside] - final), b = std::fabs(x[last_outside + 1] - final);
+  return t[last_outside] + (t[last_outside + 1] - t[last_outside]) * (a - tolerance) / (a - b);
+}
+
 StepResponse step_response(std::span<const double> t, std::span<const double> x, double start, double target,
                            double band) {
   if (t.size() != x.size() || t.size() < 2) throw std::invalid_argument("step_response: need >= 2 samples of t and x");
@@ -25,19 +40,7 @@ StepResponse step_response(std::span<const double> t, std::span<const double> x,
   }
   r.rms_error = std::sqrt(integral / (t[n - 1] - t[0]));
   r.overshoot_percent = 100 * peak / std::fabs(step);
-  // The last sample outside the band; the response settles where |e| crosses into it after that.
-  std::size_t last_outside = n;
-  for (std::size_t k = n; k-- > 0;)
-    if (std::fabs(x[k] - target) > tolerance) {
-      last_outside = k;
-      break;
-    }
-  if (last_outside == n) {
-    r.settling_time = t[0];
-  } else if (last_outside + 1 < n) {
-    const double a = std::fabs(x[last_outside] - target), b = std::fabs(x[last_outside + 1] - target);
-    r.settling_time = t[last_outside] + (t[last_outside + 1] - t[last_outside]) * (a - tolerance) / (a - b);
-  }
+  r.settling_time = settling_time(t, x, target, tolerance);
   return r;
 }
 

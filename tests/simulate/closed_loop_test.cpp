@@ -126,7 +126,7 @@ TEST(ClosedLoop, AdaptiveFormIsThePidWithItsIntegralStartedAtMinusErrorOverAlpha
     const auto& s = trajectory[k];
     if (k > 0) integral += 0.5 * (s.t - trajectory[k - 1].t) * (error(s) + error(trajectory[k - 1]));
     const Eigen::VectorXd pid = -c.K_P * error(s) - c.K_D * s.xd.tail(robot.n_active) - c.K_I * integral;  // (6)
-    const Eigen::VectorXd adaptive = c.torque(s.x.tail(robot.n_active), s.xd.tail(robot.n_active), s.a_hat);
+    const Eigen::VectorXd adaptive = c.torque(s.x.tail(robot.n_active), s.xd.tail(robot.n_active), s.a_hat, c.hold());
     worst = std::max(worst, (pid - adaptive).norm());
     scale = std::max(scale, pid.norm());
   }

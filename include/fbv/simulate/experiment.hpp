@@ -1,6 +1,8 @@
 // The paper's Section VI experiment (Table II, Fig. 6): the arm moves from rest to N target
 // configurations under the PID controller; each move is scored by the step-response metrics
-// of every active joint and by the base's excursions.
+// of every active joint and by the base's excursions and settling. With
+// SimulationOptions::planner the PID tracks the model-predictive planner's x_a,d(t) instead of
+// the step; the metrics are still measured against the step's target, so the rows compare.
 //
 // A move is a Scenario: a target and an initial closed-loop state. step_scenarios gives the
 // paper's moves (from rest, base at equilibrium, a^(0) = 0); any other set of initial states
@@ -8,6 +10,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -54,27 +57,38 @@ std::vector<Eigen::VectorXd> spread_targets(const RobotModel& robot, int count, 
 std::vector<Scenario> step_scenarios(const RobotModel& robot, const PidController& controller, int count,
                                      std::uint64_t seed, IntegralStart start = IntegralStart::kAdaptiveZero);
 
+// The base has settled when every passive coordinate stays within this distance (m, rad) of
+// x_p* at the target: an absolute band, so that a planner that shrinks the excursions is not
+// also judged by a tighter band (a relative band would scale with them).
+inline constexpr double kBaseSettlingBand = 1e-3;
+
 struct ScenarioResult {
   Eigen::VectorXd passive_equilibrium;  // x_p* at the target
   std::vector<StepResponse> joints;     // per active joint (empty if the run diverged)
   Eigen::VectorXd peak_passive;         // max_t |x_p,i(t)| from the preloaded rest position
+  // The first time after which |x_p,i - x_p,i*| <= kBaseSettlingBand for every i; none if the
+  // base is still outside the band at the end (or the run diverged).
+  std::optional<double> base_settling_time;
   bool left_domain = false;             // some recorded state outside the domain D
   bool diverged = false;                // the state became non-finite
   std::vector<ClosedLoopState> trajectory;  // every keep_every-th step and the last, if asked for
 };
 
 // Runs every scenario with `controller`'s gains (its target replaced by each scenario's), in
-// parallel; results in scenario order. The metrics use every step; keep_every > 0 keeps every
+// parallel, each with options.planner's planned reference if set; results in scenario order. The metrics use every step; keep_every > 0 keeps every
 // keep_every-th state (for CSV files and plots).
 std::vector<ScenarioResult> run_scenarios(const RobotModel& robot, const MujocoModel& mujoco,
                                           const PidController& controller, const std::vector<Scenario>& scenarios,
                                           const SimulationOptions& options, int keep_every = 0);
 
 // Table II's row: means over every (scenario, active joint) step response, the settling time
-// over the settled ones; the passive peaks' mean and maximum over the scenarios.
+// over the settled ones; the passive peaks' mean and maximum over the scenarios; the base's
+// settling time averaged over the moves whose base settled (NaN if none), base_unsettled the others.
 struct ExperimentSummary {
   double rms_error = 0, settling_time = 0, overshoot_percent = 0;
   int responses = 0, unsettled = 0, left_domain = 0, diverged = 0;
+  double base_settling_time = 0;
+  int base_unsettled = 0;
   Eigen::VectorXd mean_peak_passive, max_peak_passive;
 };
 

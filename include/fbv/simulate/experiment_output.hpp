@@ -1,10 +1,11 @@
 // What `fbverify simulate GAINS` writes of the step experiment (experiment.hpp): its JSON (keys
-// model, gains, alpha, kd_factor, time_step, duration, seed, integrator, summary, moves) and one
+// model, gains, alpha, kd_factor, time_step, duration, seed, integrator, planner, summary, moves) and one
 // CSV per move. The files go through write_output_file: InputError naming the path on failure.
 #pragma once
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -15,10 +16,12 @@ namespace fbv {
 
 // The run's settings as the JSON records them. `summary` is Table II's row (settling_time null
 // when no response settled).
+// `planner` is "none" or the MpcOptions.
 struct ExperimentSettings {
   std::string gains_file;
   double kd_factor = 1, time_step = 0, duration = 0;
   std::uint64_t seed = 1;
+  std::optional<MpcOptions> planner;
 };
 
 nlohmann::json experiment_json(const RobotModel& robot, const ExperimentSettings& settings, const PidController& controller,

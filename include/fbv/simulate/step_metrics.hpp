@@ -21,6 +21,10 @@ struct StepResponse {
 
 inline constexpr double kSettlingBand = 0.02;
 
+// The first time after which |x - final| stays within `tolerance`, interpolated linearly between
+// samples; none if the last sample is outside. t and x as for step_response.
+std::optional<double> settling_time(std::span<const double> t, std::span<const double> x, double final, double tolerance);
+
 // Throws std::invalid_argument if the step is zero, the sizes differ or there are fewer than
 // two samples.
 StepResponse step_response(std::span<const double> t, std::span<const double> x, double start, double target,
