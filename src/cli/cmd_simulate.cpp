@@ -1,7 +1,9 @@
 // fbverify simulate GAINS: the paper's Table II experiment in MuJoCo (docs/simulation.md). The
 // arm steps from rest to N targets spread over the active domain under the gains' PID
 // controller; per move and on average over every active joint: RMS tracking error, settling
-// time (2% band), overshoot, and the base's peak excursions.
+// time (2% band), overshoot, and the base's peak excursions and settling. With --planner mpc the
+// PID tracks the model-predictive planner's trajectories (fbv/simulate/mpc_planner.hpp) instead
+// of the steps, scored against the same targets.
 // fbverify simulate GAINS --from-region N: the region-of-attraction cross-check instead: N
 // initial states inside the region of `fbverify region`, each simulated; V (15) must not exceed
 // its initial value and every trajectory must converge (fbv/simulate/region_check.hpp).
@@ -35,6 +37,9 @@ struct SimulateArgs {
   std::uint64_t seed = 1;
   bool verbose = false, json = false, check_step = false;
   IntegralStart integral_start = IntegralStart::kAdaptiveZero;
+  std::string planner = "none";
+  MpcOptions mpc;
+  std::vector<std::string> mpc_options_given;  // the --mpc-* options on the command line
   // --from-region
   int from_region = 0;
   std::string region_json;
@@ -85,8 +90,12 @@ void print_summary(const RobotModel& robot, const SimulateArgs& a, const PidCont
   std::cout << fmt::format("{} moves from rest at{}, base at equilibrium{}, a^(0) = 0\n", scenarios.size(),
                            joint_values(robot, scenarios.front().initial.x.tail(robot.n_active), np),
                            joint_values(robot, scenarios.front().initial.x.head(np), 0));
-  std::cout << fmt::format("targets: Latin hypercube over the active domain (seed {}); RK4, step {:g} s, {:g} s\n\n",
+  std::cout << fmt::format("targets: Latin hypercube over the active domain (seed {}); RK4, step {:g} s, {:g} s\n",
                            a.seed, a.time_step, a.duration);
+  if (a.planner == "mpc")
+    std::cout << fmt::format("planner: model-predictive (63), W = {:g} I, R = {:g} I, horizon {:g} s, re-planned every {:g} s\n",
+                             a.mpc.state_weight, a.mpc.acceleration_weight, a.mpc.horizon, a.mpc.replan_period);
+  std::cout << "\n";
   std::cout << table_header(robot) << "\n";
   if (a.verbose)
     for (std::size_t k = 0; k < r.results.size(); ++k) {
@@ -104,6 +113,25 @@ void print_summary(const RobotModel& robot, const SimulateArgs& a, const PidCont
                            "average is over the others); RMS error in the joints' units (rad, m)\n",
                            s.responses, s.unsettled, a.duration);
   std::cout << fmt::format("moves that left the domain D: {}; diverged: {}\n", s.left_domain, s.diverged);
+  std::cout << fmt::format("base settling (every passive coordinate within {:g} of x_p*): {} s on average over the "
+                           "moves, {} did not settle\n",
+                           kBaseSettlingBand, number(s.base_settling_time, 3), s.base_unsettled);
+}
+
+// The planner's options, checked together (each alone is checked by its validator).
+std::optional<MpcOptions> planner_options(const SimulateArgs& a) {
+  if (a.planner == "none") {
+    if (!a.mpc_options_given.empty())
+      throw InputError({a.mpc_options_given.front()}, "needs --planner mpc");
+    return std::nullopt;
+  }
+  if (a.mpc.replan_period > a.mpc.horizon)
+    throw InputError({"--mpc-replan-period"}, fmt::format("{:g} s is longer than the horizon {:g} s: the plan would "
+                                                          "run out before the next one", a.mpc.replan_period, a.mpc.horizon));
+  if (a.mpc.model_step > a.mpc.horizon)
+    throw InputError({"--mpc-model-step"}, fmt::format("{:g} s is longer than the horizon {:g} s", a.mpc.model_step,
+                                                       a.mpc.horizon));
+  return a.mpc;
 }
 
 void write_figures(const RobotModel& robot, const SimulateArgs& a, const std::vector<Scenario>& scenarios,
@@ -141,6 +169,7 @@ int simulate_command(const SimulateArgs& a) {
   SimulationOptions options;
   options.time_step = a.time_step;
   options.duration = a.duration;
+  options.planner = planner_options(a);
   const bool keep = !a.csv.empty() || !a.svg.empty();
   const Run r = run(robot, mujoco, controller, scenarios, options,
                     keep ? std::max(1L, std::lround(a.sample_period / a.time_step)) : 0);
@@ -149,8 +178,8 @@ int simulate_command(const SimulateArgs& a) {
   bool ok = r.summary.diverged == 0;
   nlohmann::json j;
   if (a.json)
-    j = experiment_json(robot, {a.gains, a.detune, a.time_step, a.duration, a.seed}, controller, scenarios, r.results,
-                        r.summary);
+    j = experiment_json(robot, {a.gains, a.detune, a.time_step, a.duration, a.seed, options.planner}, controller,
+                        scenarios, r.results, r.summary);
   else print_summary(robot, a, controller, scenarios, r);
   if (a.check_step) {
     SimulationOptions half = options;
@@ -197,6 +226,8 @@ void print_region_header(const RegionResult& r, const SamplingRegion& s) {
 }
 
 int from_region_command(const SimulateArgs& a) {
+  if (!a.mpc_options_given.empty())
+    throw InputError({a.mpc_options_given.front()}, "the planner's options do not apply to --from-region");
   const RobotModel robot = load_model(model_of_gains(a.gains, a.model));
   if (robot.n_active == 0) throw InputError({robot.model_file.string()}, "the model has no active joints to move");
   const PidController controller = pid_controller(load_gains(a.gains, robot), arm_start(robot));
@@ -271,6 +302,35 @@ void register_simulate(CLI::App& app, CommandRunner& runner) {
                   "a_hat: a^(0) = 0, the paper's (default); pid: the PID integral (6) starts at 0")
       ->transform(CLI::CheckedTransformer(std::map<std::string, IntegralStart>{
           {"a_hat", IntegralStart::kAdaptiveZero}, {"pid", IntegralStart::kPidZero}}));
+  cmd->add_option("--planner", args.planner,
+                  "none: the PID receives the steps (default); mpc: the paper's model-predictive planner (63) "
+                  "feeds it desired trajectories")
+      ->check(CLI::IsMember({"none", "mpc"}));
+  const auto mpc_option = [&](const std::string& name, auto& value, const std::string& help, CLI::Validator check) {
+    cmd->add_option(name, value, help)->check(check)->each([name](const std::string&) {
+      args.mpc_options_given.push_back(name);
+    });
+  };
+  mpc_option("--mpc-state-weight", args.mpc.state_weight, "W = this x I on the positions (default 0.01, the paper's)",
+             non_negative_number("a weight"));
+  mpc_option("--mpc-accel-weight", args.mpc.acceleration_weight,
+             "R = this x I on the active accelerations (default 3, the paper's)", non_negative_number("a weight"));
+  mpc_option("--mpc-horizon", args.mpc.horizon, "t_end: the plan's horizon, s (default 0.2, the paper's)",
+             positive_number("the horizon, s"));
+  mpc_option("--mpc-replan-period", args.mpc.replan_period, "re-plan from the measured state every this many s "
+                                                           "(default 0.05; <= the horizon)",
+             positive_number("seconds between plans"));
+  mpc_option("--mpc-shape-terms", args.mpc.shape_terms,
+             "free polynomial coefficients per active joint of a plan (default 2: the general quintic)",
+             whole_number(1, 8, "shape coefficients"));
+  mpc_option("--mpc-model-step", args.mpc.model_step, "RK4 step of the planner's simplified model, s (default 0.01)",
+             positive_number("the simplified model's step, s"));
+  mpc_option("--mpc-arrival-tolerance", args.mpc.arrival_tolerance,
+             "stop re-planning once every joint is this close to its target and this slow (default 0.001)",
+             positive_number("a tolerance"));
+  mpc_option("--mpc-max-iterations", args.mpc.max_iterations,
+             "Levenberg-Marquardt iterations per plan (default 50)",
+             whole_number(1, std::numeric_limits<int>::max(), "iterations"));
   cmd->add_flag("--verbose", args.verbose, "one row per move");
   cmd->add_flag("--json", args.json, "JSON output (per move and summary)");
   cmd->add_flag("--check-step", args.check_step, "rerun at half the step; fail if a metric changes by >= 1%");
@@ -286,7 +346,8 @@ void register_simulate(CLI::App& app, CommandRunner& runner) {
       ->check(positive_number("a level of V"))
       ->needs(from_region);
   add_search_options(cmd, args.search);  // when --from-region computes the region
-  for (const char* other : {"--targets", "--detune", "--csv", "--svg", "--check-step", "--integral-start", "--verbose"})
+  for (const char* other : {"--targets", "--detune", "--csv", "--svg", "--check-step", "--integral-start", "--verbose",
+                            "--planner"})
     from_region->excludes(other);
   cmd->callback([&runner] {
     runner = [] { return guarded([] { return args.from_region > 0 ? from_region_command(args) : simulate_command(args); }); };

@@ -71,6 +71,23 @@ TEST(SimulateCli, HalvingTheStepChangesTheMetricsByLessThanOnePercent) {
   for (const auto& m : j["step_check"]) EXPECT_LT(m["relative_change"].get<double>(), 0.01) << m.dump();
 }
 
+// --planner mpc: the JSON records the planner and the base's settling; its options are checked
+// together and need the planner.
+TEST(SimulateCli, PlannerRunRecordsItsOptionsAndRejectsInconsistentOnes) {
+  const ScratchDir dir;
+  const nlohmann::json planned = simulate_json(dir, "--planner mpc --mpc-horizon 0.3");
+  EXPECT_EQ(planned["planner"]["kind"], "mpc");
+  EXPECT_EQ(planned["planner"]["horizon"], 0.3);
+  EXPECT_EQ(planned["summary"]["responses"], 4);
+  EXPECT_TRUE(planned["summary"].contains("base_settling_time"));
+  EXPECT_TRUE(planned["moves"][0].contains("base_settling_time"));
+  EXPECT_EQ(simulate_json(dir, "")["planner"], "none");
+  expect_bad_input(run_fbverify(dir, "simulate " + kPlanarGains + " --mpc-horizon 0.3"), "--mpc-horizon",
+                   "needs --planner mpc");
+  expect_bad_input(run_fbverify(dir, "simulate " + kPlanarGains + " --planner mpc --mpc-replan-period 0.5"),
+                   "--mpc-replan-period", "longer than the horizon");
+}
+
 // --from-region on a region that is not guaranteed: nothing sampled, exit 2, unless --level
 // asks for a sublevel set, which is then labelled as not proven; a short run finds no
 // counterexample and reports both slices and the worst case with its initial state.
