@@ -93,8 +93,10 @@ void print_summary(const RobotModel& robot, const SimulateArgs& a, const PidCont
   std::cout << fmt::format("targets: Latin hypercube over the active domain (seed {}); RK4, step {:g} s, {:g} s\n",
                            a.seed, a.time_step, a.duration);
   if (a.planner == "mpc")
-    std::cout << fmt::format("planner: model-predictive (63), W = {:g} I, R = {:g} I, horizon {:g} s, re-planned every {:g} s\n",
-                             a.mpc.state_weight, a.mpc.acceleration_weight, a.mpc.horizon, a.mpc.replan_period);
+    std::cout << fmt::format("planner: model-predictive (63), W = {:g} I, R = {:g} I, horizon {:g} s, re-planned every {:g} s "
+                             "from the measured base and the {} arm\n",
+                             a.mpc.state_weight, a.mpc.acceleration_weight, a.mpc.horizon, a.mpc.replan_period,
+                             a.mpc.arm_start == PlanStart::kReference ? "planned" : "measured");
   std::cout << "\n";
   std::cout << table_header(robot) << "\n";
   if (a.verbose)
@@ -306,31 +308,35 @@ void register_simulate(CLI::App& app, CommandRunner& runner) {
                   "none: the PID receives the steps (default); mpc: the paper's model-predictive planner (63) "
                   "feeds it desired trajectories")
       ->check(CLI::IsMember({"none", "mpc"}));
-  const auto mpc_option = [&](const std::string& name, auto& value, const std::string& help, CLI::Validator check) {
-    cmd->add_option(name, value, help)->check(check)->each([name](const std::string&) {
-      args.mpc_options_given.push_back(name);
-    });
+  // Each --mpc-* option records that it was given: they need --planner mpc.
+  const auto mpc_option = [&](const std::string& name, auto& value, const std::string& help) {
+    return cmd->add_option(name, value, help)->each([name](const std::string&) { args.mpc_options_given.push_back(name); });
   };
-  mpc_option("--mpc-state-weight", args.mpc.state_weight, "W = this x I on the positions (default 0.01, the paper's)",
-             non_negative_number("a weight"));
+  mpc_option("--mpc-state-weight", args.mpc.state_weight, "W = this x I on the positions (default 0.01, the paper's)")
+      ->check(non_negative_number("a weight"));
   mpc_option("--mpc-accel-weight", args.mpc.acceleration_weight,
-             "R = this x I on the active accelerations (default 3, the paper's)", non_negative_number("a weight"));
-  mpc_option("--mpc-horizon", args.mpc.horizon, "t_end: the plan's horizon, s (default 0.2, the paper's)",
-             positive_number("the horizon, s"));
-  mpc_option("--mpc-replan-period", args.mpc.replan_period, "re-plan from the measured state every this many s "
-                                                           "(default 0.05; <= the horizon)",
-             positive_number("seconds between plans"));
+             "R = this x I on the active accelerations (default 3, the paper's)")
+      ->check(non_negative_number("a weight"));
+  mpc_option("--mpc-horizon", args.mpc.horizon, "t_end: the plan's horizon, s (default 0.2, the paper's)")
+      ->check(positive_number("the horizon, s"));
+  mpc_option("--mpc-replan-period", args.mpc.replan_period,
+             "re-plan every this many s (default 0.05; <= the horizon)")
+      ->check(positive_number("seconds between plans"));
+  mpc_option("--mpc-arm-start", args.mpc.arm_start,
+             "where a re-plan starts the arm: reference, where the last plan has it (default); measured, its "
+             "measured state (the base always starts measured)")
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, PlanStart>{{"reference", PlanStart::kReference}, {"measured", PlanStart::kMeasured}}));
   mpc_option("--mpc-shape-terms", args.mpc.shape_terms,
-             "free polynomial coefficients per active joint of a plan (default 2: the general quintic)",
-             whole_number(1, 8, "shape coefficients"));
-  mpc_option("--mpc-model-step", args.mpc.model_step, "RK4 step of the planner's simplified model, s (default 0.01)",
-             positive_number("the simplified model's step, s"));
+             "free polynomial coefficients per active joint of a plan (default 2: the general quintic)")
+      ->check(whole_number(1, 8, "shape coefficients"));
+  mpc_option("--mpc-model-step", args.mpc.model_step, "RK4 step of the planner's simplified model, s (default 0.01)")
+      ->check(positive_number("the simplified model's step, s"));
   mpc_option("--mpc-arrival-tolerance", args.mpc.arrival_tolerance,
-             "stop re-planning once every joint is this close to its target and this slow (default 0.001)",
-             positive_number("a tolerance"));
-  mpc_option("--mpc-max-iterations", args.mpc.max_iterations,
-             "Levenberg-Marquardt iterations per plan (default 50)",
-             whole_number(1, std::numeric_limits<int>::max(), "iterations"));
+             "stop re-planning once every joint is this close to its target and this slow (default 0.001)")
+      ->check(positive_number("a tolerance"));
+  mpc_option("--mpc-max-iterations", args.mpc.max_iterations, "Levenberg-Marquardt iterations per plan (default 50)")
+      ->check(whole_number(1, std::numeric_limits<int>::max(), "iterations"));
   cmd->add_flag("--verbose", args.verbose, "one row per move");
   cmd->add_flag("--json", args.json, "JSON output (per move and summary)");
   cmd->add_flag("--check-step", args.check_step, "rerun at half the step; fail if a metric changes by >= 1%");

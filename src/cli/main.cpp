@@ -1,5 +1,6 @@
 // fbverify command line: parses arguments and dispatches to one command per file in src/cli/.
 #include <CLI/CLI.hpp>
+#include <glog/logging.h>
 
 #include <cstdio>
 #include <exception>
@@ -10,6 +11,10 @@
 #include "fbv/version.hpp"
 
 int main(int argc, char** argv) {
+  // Ceres (the planner of `simulate --planner mpc`) logs through glog, e.g. a trust-region step it
+  // recovers from; fbverify's output is its own, so only glog's fatal messages get through.
+  FLAGS_minloglevel = google::GLOG_FATAL;
+  google::InitGoogleLogging(argv[0]);
   CLI::App app{std::string("fbverify: ") + fbv::kDescription};
   app.set_version_flag("--version", std::string("fbverify ") + fbv::kVersion + " (commit " + fbv::kCommit + ")");
   app.require_subcommand(0, 1);

@@ -88,8 +88,13 @@ std::vector<ClosedLoopState> ClosedLoop::simulate(const ClosedLoopState& initial
   for (long k = 1; k <= steps; ++k) {
     const double t = initial.t + (k - 1) * h;
     if (planning && (k - 1) % replan_steps == 0) {
-      const Eigen::VectorXd x = y.head(n), xd = y.segment(n, n);
+      Eigen::VectorXd x = y.head(n), xd = y.segment(n, n);
       planning = !arrived(controller_.target, x.tail(na), xd.tail(na), *options.planner);
+      if (plan && options.planner->arm_start == PlanStart::kReference) {
+        const PlannedReference::Point p = plan->at(t);
+        x.tail(na) = p.position;
+        xd.tail(na) = p.velocity;
+      }
       if (planning) plan = plan_reference(robot_, x_ref, t, x, xd, *options.planner);
       else plan.reset();
     }

@@ -21,7 +21,8 @@ nlohmann::json planner_json(const std::optional<MpcOptions>& planner) {
           {"shape_terms", planner->shape_terms},
           {"model_step", planner->model_step},
           {"arrival_tolerance", planner->arrival_tolerance},
-          {"max_iterations", planner->max_iterations}};
+          {"max_iterations", planner->max_iterations},
+          {"arm_start", planner->arm_start == PlanStart::kReference ? "reference" : "measured"}};
 }
 
 nlohmann::json summary_json(const RobotModel& robot, const ExperimentSummary& s) {

@@ -98,7 +98,9 @@ struct PlanResiduals {
   bool operator()(double const* const* parameters, double* residuals) const {
     plan->shape = Eigen::Map<const Eigen::MatrixXd>(parameters[0], plan->shape.rows(), plan->shape.cols());
     model->residuals(*plan, *xp0, *xdp0, residuals);
-    return true;
+    // A shape whose simplified model blows up within the horizon is a failed step for the
+    // trust region, not an error (returning false keeps Ceres from logging it as one).
+    return Eigen::Map<const Eigen::VectorXd>(residuals, model->residual_count()).allFinite();
   }
 };
 
@@ -137,9 +139,14 @@ PlannedReference plan_reference(const RobotModel& robot, const Eigen::VectorXd& 
   SimplifiedModel model(robot, x_ref, options);
   const Eigen::VectorXd xp0 = x.head(np), xdp0 = xd.head(np);
   std::vector<double> shape(plan.shape.size(), 0.0);
+  std::vector<double> residuals(model.residual_count());
+  PlanResiduals evaluate{&model, &plan, &xp0, &xdp0};
+  const double* start = shape.data();
+  // Ceres cannot start from a point it cannot evaluate: the cubic is then the plan.
+  if (!evaluate(&start, residuals.data())) return plan;
   // Numeric differences: the suspension's K_s(x_p), B_s(x_p) are evaluated in double only.
   auto* cost = new ceres::DynamicNumericDiffCostFunction<PlanResiduals>(
-      new PlanResiduals{&model, &plan, &xp0, &xdp0});
+      new PlanResiduals(evaluate));
   cost->AddParameterBlock(static_cast<int>(shape.size()));
   cost->SetNumResiduals(model.residual_count());
   ceres::Problem problem;

@@ -93,7 +93,7 @@ struct PlanarMove {
   std::vector<Scenario> scenarios = step_scenarios(loop.robot, loop.controller, 1, 3);
   ScenarioResult run(std::optional<MpcOptions> planner) const {
     SimulationOptions options;
-    options.duration = 8;
+    options.duration = 15;
     options.planner = planner;
     return run_scenarios(loop.robot, mujoco, loop.controller, scenarios, options).front();
   }

@@ -52,7 +52,8 @@ struct SimulationOptions {
   double time_step = kDefaultTimeStep;
   double duration = 10;  // s
   // Set: x_a,d(t) from the model-predictive planner, re-planned every replan_period from the
-  // measured state until the arm has arrived, then the controller's target held.
+  // measured base (and the arm as MpcOptions::arm_start says) until the arm has arrived, then the
+  // controller's target held.
   std::optional<MpcOptions> planner;
 };
 

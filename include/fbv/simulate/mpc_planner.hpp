@@ -1,6 +1,6 @@
 // The paper's model-predictive trajectory planner (Section VI, (63)): the desired joint
 // trajectory x_a,d(t) that the PID tracks, re-planned from the measured state every
-// replan_period. A plan minimises, by Ceres' Levenberg-Marquardt,
+// replan_period (the base from its measurement, the arm as MpcOptions::arm_start says). A plan minimises, by Ceres' Levenberg-Marquardt,
 //   J = int_0^t_end ((x - x_ref)' W (x - x_ref) + xdd_a,d' R xdd_a,d) dt,   W = w I, R = r I,
 // on positions only (W is n x n in the paper), x_ref = (x_p* at the target, the target), over a
 // simplified model: the active joints follow x_a,d exactly and the base answers through the
@@ -15,6 +15,13 @@
 
 namespace fbv {
 
+// Where a re-plan starts the arm. The base always starts at its measured state: the plan
+// cannot move it and has to predict it. kReference: where the last plan has the arm (the first
+// plan: its measured state), the simplified model's perfect-tracking assumption, which keeps
+// x_a,d continuous; kMeasured: the measured arm, which resets x~_a to 0 at every re-plan and
+// so feeds the arm's state back through the planner, around the PID the certificate is about.
+enum class PlanStart { kReference, kMeasured };
+
 struct MpcOptions {
   double state_weight = 0.01;       // w, W = w I on the positions of all n coordinates
   double acceleration_weight = 3;   // r, R = r I on the active accelerations
@@ -26,6 +33,7 @@ struct MpcOptions {
   // distance of it (rad, m) and slower than this (per s): the plans are then the target itself.
   double arrival_tolerance = 1e-3;
   int max_iterations = 50;  // Levenberg-Marquardt iterations per plan
+  PlanStart arm_start = PlanStart::kReference;
 };
 
 // x_a,d on [t0, t0 + duration]: the cubic Hermite curve from (start, start_velocity) to
