@@ -101,8 +101,9 @@ TEST(ReferenceGovernor, TheSwitchKeepsThePidIntegral) {
   PidController before = c.controller, after = c.controller;
   before.target = r;
   after.target = r2;
-  const Eigen::VectorXd jump = after.torque(t.x.tail(c.robot.n_active), t.xd.tail(c.robot.n_active), t.a_hat) -
-                               before.torque(s.x.tail(c.robot.n_active), s.xd.tail(c.robot.n_active), s.a_hat);
+  const int na = c.robot.n_active;
+  const Eigen::VectorXd jump = after.torque(t.x.tail(na), t.xd.tail(na), t.a_hat, after.hold()) -
+                               before.torque(s.x.tail(na), s.xd.tail(na), s.a_hat, before.hold());
   EXPECT_LT((jump - c.controller.K_P * (r2 - r)).norm(), 1e-9);
   EXPECT_EQ(t.x, s.x);
   EXPECT_EQ(t.xd, s.xd);
