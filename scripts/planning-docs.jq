@@ -9,7 +9,8 @@ def cross_row($label; $r):
   "| \($label) | \($r.targets) | \($r.period) s | \($r.replay_time_step) s | \($r.scheduled) | **\($r.governed_outside)** (\(sig(max_over($r; "governed_max_W_over_level"; .scheduled)))) | \($r.steps_refused) | \($r.refused_steps_outside_at_start) | \($r.refused_steps_outside) | \($r.refused_steps_left_domain) | \($r.steps_admitted_outside) |";
 def settling_row($label; $r):
   ([$r.outcomes[] | select(.scheduled) | .time_reached] | add / length) as $reach
-  | "| \($label) | \(settle($r.settling.governed)) | \(sig($reach)) s | \(settle($r.settling.step)) |";
+  | "| \($label) | joints | \(settle($r.settling.governed)) (set point at the target after \(sig($reach)) s) | \(settle($r.settling.planned)) | \(settle($r.settling.step)) |",
+    "| | base | \(settle($r.base_settling.governed)) | \(settle($r.base_settling.planned)) | \(settle($r.base_settling.step)) |";
 def move_row($label; $r):
   ($r.fbverify) as $m
   | "| \($label) | \($r.joint_names | join(", ")) | \($r.points[-1].positions | map(tostring) | join(", ")) | \($r.points | length) | \(sig($m.time_reached)) s | \([$m.points[].W_upper_bound] | max / $m.level | . * 1e6 | floor / 1e6) |";
@@ -21,10 +22,12 @@ if $block == "cross-check" then
   cross_row("rover"; run("cross-rover")),
   cross_row("rover, finer replay"; run("cross-rover-fine"))
 elif $block == "settling" then
-  "| model | governed: settling time | governed: time to the target's set point | plain step: settling time |",
-  "|---|---:|---:|---:|",
+  "| model | settling of | governed | planned (MPC) | plain step |",
+  "|---|---|---:|---:|---:|",
   settling_row("planar"; run("cross-planar")),
-  settling_row("rover"; run("cross-rover"))
+  settling_row("rover"; run("cross-rover")),
+  "",
+  (run("cross-planar") | "A governed run ends \(.settle_time) s after the target's set point; the planned and plain runs last \(.step_duration) s.")
 elif $block == "moves" then
   "| model | joints | target | set points | target's set point at | largest proven W bound / level |",
   "|---|---|---|---:|---:|---:|",

@@ -23,15 +23,18 @@ TEMPLATE=scripts/planning.md.in
 TARGETS=200
 ROVER_PERIOD=0.05
 FINE_TARGETS=20
+SETTLE_TIME=10
 
 planar=(models/planar/gains-paper-tuned.yaml --model models/planar/model-pitch-1.4.yaml
   --region docs/figures/planar-certified/region.json)
 rover=(models/rover/gains-certified.yaml --model models/rover/model-small-passive.yaml
   --region docs/figures/rover-certified/region.json)
 
-fbv_json cross-planar govern "${planar[@]}" --cross-check "$TARGETS" --replay-step 1e-4
-fbv_json cross-rover govern "${rover[@]}" --cross-check "$TARGETS" --period "$ROVER_PERIOD"
-fbv_json cross-rover-fine govern "${rover[@]}" --cross-check "$FINE_TARGETS" --period "$ROVER_PERIOD" --replay-step 1e-4
+cross=(--settle-time "$SETTLE_TIME" --planner mpc)
+fbv_json cross-planar govern "${planar[@]}" --cross-check "$TARGETS" --replay-step 1e-4 "${cross[@]}"
+fbv_json cross-rover govern "${rover[@]}" --cross-check "$TARGETS" --period "$ROVER_PERIOD" "${cross[@]}"
+fbv_json cross-rover-fine govern "${rover[@]}" --cross-check "$FINE_TARGETS" --period "$ROVER_PERIOD" \
+  --replay-step 1e-4 --settle-time "$SETTLE_TIME"
 fbv_json move-planar govern "${planar[@]}" --to q_A=1.5,q_B=-1 --figures docs/figures/planning-planar
 fbv_json move-rover govern "${rover[@]}" --to Joint_1=0.6,Joint_2=-1.2,Joint_3=1.2 --period "$ROVER_PERIOD" \
   --figures docs/figures/planning-rover

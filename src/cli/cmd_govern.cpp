@@ -28,6 +28,7 @@ struct GovernArgs {
   bool json = false;
   GovernorOptions governor;
   int cross_check = 0;
+  std::string planner = "none";
   std::uint64_t seed = 1;
   SearchArgs search{.time_limit = 30};  // when the region is computed here, as `fbverify region`
 };
@@ -96,6 +97,7 @@ CrossCheckOptions cross_check_options(const GovernArgs& a) {
   o.seed = a.seed;
   o.governor = a.governor;
   o.replay_time_step = a.replay_step;
+  if (a.planner == "mpc") o.planner = MpcOptions{};
   return o;
 }
 
@@ -189,6 +191,13 @@ void register_govern(CLI::App& app, CommandRunner& runner) {
   cmd->add_option("--figures", args.figures, "with --to: W along the governed move and the plain step, and the "
                                              "schedule, as SVG and CSV into this folder")
       ->needs(to);
+  cmd->add_option("--settle-time", args.governor.settle_time, "seconds predicted (and replayed) after the target's set "
+                                                              "point (default 5)")
+      ->check(positive_number("seconds"));
+  cmd->add_option("--planner", args.planner, "with --cross-check: mpc also moves to each target with the "
+                                             "model-predictive planner of `simulate --planner mpc` (default none)")
+      ->check(CLI::IsMember({"none", "mpc"}))
+      ->needs(cross);
   cmd->add_flag("--json", args.json, "JSON output");
   add_search_options(cmd, args.search);  // when the region is computed here
   to->excludes(cross);

@@ -47,6 +47,7 @@ MoveTrace replay(const RobotModel& robot, const MujocoModel& mujoco, const Refer
         out.t.push_back(static_cast<double>(step) * h);
         out.w.push_back(w_over_level);
         out.x_a.push_back(s.x.tail(robot.n_active));
+        out.x_p.push_back(s.x.head(robot.n_passive));
         out.set_point.push_back(c.target);
       }
     }
@@ -71,6 +72,23 @@ double settling(const MoveTrace& r, const Eigen::VectorXd& start, const Eigen::V
   }
   return sum / static_cast<double>(target.size());
 }
+
+// When every passive coordinate has settled within kBaseSettlingBand of x_p* (the latest of
+// them); NaN when one has not.
+double base_settling(const MoveTrace& r, const Eigen::VectorXd& x_p_star) {
+  if (r.t.size() < 2 || !r.finite) return std::nan("");
+  double latest = 0;
+  for (Eigen::Index i = 0; i < x_p_star.size(); ++i) {
+    std::vector<double> x(r.x_p.size());
+    for (std::size_t k = 0; k < x.size(); ++k) x[k] = r.x_p[k][i];
+    const auto s = settling_time(r.t, x, x_p_star[i], kBaseSettlingBand);
+    if (!s) return std::nan("");
+    latest = std::fmax(latest, *s);
+  }
+  return latest;
+}
+
+double or_nan(const std::optional<double>& v) { return v ? *v : std::nan(""); }
 
 }  // namespace
 
@@ -98,6 +116,12 @@ MoveComparison compare_move(const RobotModel& robot, const MujocoModel& mujoco, 
   m.step_check = governor.check(jumped, target);
   m.step = replay(robot, mujoco, governor, jumped, target, {{0.0, target, 1.0, m.step_check.bound}}, o.step_duration,
                   o.replay_time_step);
+  if (o.planner) {
+    PidController c = governor.controller();
+    c.target = target;
+    const SimulationOptions planned{.time_step = o.replay_time_step, .duration = o.step_duration, .planner = o.planner};
+    m.planned = run_scenarios(robot, mujoco, c, {Scenario{target, rest}}, planned).front();
+  }
   return m;
 }
 
@@ -129,6 +153,13 @@ CrossCheck cross_check(const RobotModel& robot, const MujocoModel& mujoco, const
     t.step_outside = !m.step.finite || m.step.max_w > 1 + tol;
     t.step_left_domain = !m.step.finite || m.step.left_domain;
     t.step_settling = settling(m.step, c.start, t.target);
+    const Eigen::VectorXd x_p_star = base_equilibrium(robot, t.target);
+    t.governed_base_settling = base_settling(m.governed, x_p_star);
+    t.step_base_settling = base_settling(m.step, x_p_star);
+    if (m.planned) {
+      t.planned_settling = m.planned->diverged ? std::nan("") : move_means(*m.planned).settling_time;
+      t.planned_base_settling = or_nan(m.planned->base_settling_time);
+    }
   });
   for (const TargetOutcome& t : c.outcomes) {
     c.scheduled += t.refused.empty();
@@ -155,14 +186,17 @@ struct Mean {
 };
 
 struct Settling {
-  Mean governed, step;
+  Mean governed, step, planned, governed_base, step_base, planned_base;
 };
 
 Settling settling_means(const CrossCheck& c) {
   Settling s;
   for (const TargetOutcome& t : c.outcomes) {
-    if (t.refused.empty()) s.governed.add(t.governed_settling);
+    if (t.refused.empty()) s.governed.add(t.governed_settling), s.governed_base.add(t.governed_base_settling);
     s.step.add(t.step_settling);
+    s.step_base.add(t.step_base_settling);
+    s.planned.add(t.planned_settling);
+    s.planned_base.add(t.planned_base_settling);
   }
   return s;
 }
@@ -189,7 +223,11 @@ nlohmann::json cross_check_json(const RobotModel& robot, const CrossCheck& c, co
                         {"step_max_W_over_level", number(t.step_max_w)},
                         {"step_outside", t.step_outside},
                         {"step_left_domain", t.step_left_domain},
-                        {"step_settling", number(t.step_settling)}};
+                        {"step_settling", number(t.step_settling)},
+                        {"planned_settling", number(t.planned_settling)},
+                        {"governed_base_settling", number(t.governed_base_settling)},
+                        {"step_base_settling", number(t.step_base_settling)},
+                        {"planned_base_settling", number(t.planned_base_settling)}};
     if (!t.refused.empty()) j["refused"] = t.refused;
     targets.push_back(j);
   }
@@ -214,7 +252,10 @@ nlohmann::json cross_check_json(const RobotModel& robot, const CrossCheck& c, co
           {"refused_steps_outside", c.refused_steps_outside},
           {"refused_steps_left_domain", c.refused_steps_left_domain},
           {"steps_admitted_outside", c.steps_admitted_outside},
-          {"settling", {{"governed", mean_json(s.governed)}, {"step", mean_json(s.step)}}},
+          {"planner", o.planner ? "mpc" : "none"},
+          {"settling", {{"governed", mean_json(s.governed)}, {"step", mean_json(s.step)}, {"planned", mean_json(s.planned)}}},
+          {"base_settling",
+           {{"governed", mean_json(s.governed_base)}, {"step", mean_json(s.step_base)}, {"planned", mean_json(s.planned_base)}}},
           {"outcomes", targets}};
 }
 
@@ -238,7 +279,10 @@ void print_cross_check(std::ostream& out, const RobotModel& robot, const CrossCh
     return fmt::format("{} s ({} settled, {} not)", std::isnan(m.value()) ? std::string("-") : fmt::format("{:.3g}", m.value()),
                        m.count, m.missing);
   };
-  out << fmt::format("settling time (active joints, 2% band): governed {}; plain steps {}\n", mean(s.governed), mean(s.step));
+  out << fmt::format("settling time (active joints, 2% band): governed {}; plain steps {}{}\n", mean(s.governed),
+                     mean(s.step), o.planner ? "; planned (MPC) " + mean(s.planned) : "");
+  out << fmt::format("base settling time ({:g} band): governed {}; plain steps {}{}\n", kBaseSettlingBand,
+                     mean(s.governed_base), mean(s.step_base), o.planner ? "; planned (MPC) " + mean(s.planned_base) : "");
   for (const TargetOutcome& t : c.outcomes)
     if (!t.refused.empty()) out << "refused: " << t.refused << "\n";
 }

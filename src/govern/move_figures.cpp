@@ -45,12 +45,13 @@ constexpr std::size_t kMaxPoints = 600;
 MoveTrace thinned(const MoveTrace& m) {
   const std::size_t k = std::max<std::size_t>(1, (m.t.size() + kMaxPoints - 1) / kMaxPoints);
   MoveTrace out = m;
-  out.t.clear(), out.w.clear(), out.x_a.clear(), out.set_point.clear();
+  out.t.clear(), out.w.clear(), out.x_a.clear(), out.x_p.clear(), out.set_point.clear();
   for (std::size_t i = 0; i < m.t.size(); ++i)
     if (i % k == 0 || i + 1 == m.t.size()) {
       out.t.push_back(m.t[i]);
       out.w.push_back(m.w[i]);
       out.x_a.push_back(m.x_a[i]);
+      out.x_p.push_back(m.x_p[i]);
       out.set_point.push_back(m.set_point[i]);
     }
   return out;
@@ -99,7 +100,7 @@ std::string schedule_figure(const RobotModel& robot, const MoveComparison& m, co
 
 void write_move_figures(const std::filesystem::path& folder, const RobotModel& robot, const MoveComparison& full,
                         const std::string& title) {
-  MoveComparison m{full.schedule, thinned(full.governed), thinned(full.step), full.step_check};
+  const MoveComparison m{full.schedule, thinned(full.governed), thinned(full.step), full.step_check, full.planned};
   create_output_folder(folder, "figures folder");
   write_output_file(folder / "W.svg", lyapunov_figure(robot, m, title + ": W / level"), "figure");
   write_output_file(folder / "schedule.svg", schedule_figure(robot, m, title + ": set points and joints"), "figure");

@@ -71,7 +71,9 @@ void expect_admitted_states_inside(const Certified& c, const std::vector<double>
           ++refused;
           EXPECT_FALSE(check.why.empty());
         }
-        if (std::isfinite(check.bound)) EXPECT_GE(check.bound, w * (1 - 1e-12) - 1e-12) << "the bound is below W";
+        if (std::isfinite(check.bound)) {
+          EXPECT_GE(check.bound, w * (1 - 1e-12) - 1e-12) << "the bound is below W";
+        }
       }
   // Both answers occur, so the assertions above were exercised on each side.
   EXPECT_GT(admitted, 20);

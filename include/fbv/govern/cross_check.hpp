@@ -8,17 +8,20 @@
 //             reported; for the jumps it refuses, whether the simulated W ever exceeds the level
 //             (the state outside the proven level set: nothing is then proven), and whether the
 //             state leaves the domain D the constants hold on.
-// Both are scored by the active joints' settling time (Table II's 2% band of the whole move).
+// Both are scored by the active joints' settling time (Table II's 2% band of the whole move) and
+// the base's (kBaseSettlingBand around x_p*); with a planner, so is its move to each target.
 // Targets: a Latin hypercube over the active ranges less the region's margin, from the centre.
 #pragma once
 
 #include <cstdint>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <ostream>
 #include <vector>
 
 #include "fbv/govern/reference_governor.hpp"
+#include "fbv/simulate/experiment.hpp"
 #include "fbv/simulate/region_check.hpp"
 
 namespace fbv {
@@ -31,6 +34,8 @@ struct CrossCheckOptions {
   double step_duration = 10;  // s, plain steps
   // W exceeds the level when W > level + relative |level| + absolute: the integrator's error.
   LyapunovTolerance tolerance;
+  // Set: each target also by the model-predictive planner (simulate --planner mpc), scored alike.
+  std::optional<MpcOptions> planner;
 };
 
 struct TargetOutcome {
@@ -46,6 +51,11 @@ struct TargetOutcome {
   double step_w0 = 0, step_max_w = 0;  // simulated W after the jump and its maximum, relative to the level
   bool step_outside = false, step_left_domain = false;
   double step_settling = std::numeric_limits<double>::quiet_NaN();
+  double planned_settling = std::numeric_limits<double>::quiet_NaN();
+  // The base's settling time (every passive coordinate within kBaseSettlingBand of x_p*).
+  double governed_base_settling = std::numeric_limits<double>::quiet_NaN();
+  double step_base_settling = std::numeric_limits<double>::quiet_NaN();
+  double planned_base_settling = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct CrossCheck {
@@ -60,7 +70,7 @@ struct CrossCheck {
 // A move's time series every 1 ms: W / level of the set point held at the time, x_a, the set point.
 struct MoveTrace {
   std::vector<double> t, w;
-  std::vector<Eigen::VectorXd> x_a, set_point;
+  std::vector<Eigen::VectorXd> x_a, x_p, set_point;
   double max_w = -std::numeric_limits<double>::infinity();  // over every step, relative to the level
   bool left_domain = false, finite = true;
 };
@@ -71,6 +81,7 @@ struct MoveComparison {
   GovernedSchedule schedule;
   MoveTrace governed, step;
   SetPointCheck step_check;
+  std::optional<ScenarioResult> planned;  // with options.planner
 };
 MoveComparison compare_move(const RobotModel& robot, const MujocoModel& mujoco, const ReferenceGovernor& governor,
                             const Eigen::VectorXd& start, const Eigen::VectorXd& target, const CrossCheckOptions& options);
