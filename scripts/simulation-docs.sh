@@ -2,7 +2,9 @@
 # Regenerates docs/simulation.md and docs/figures/sim-*.svg: the paper's Table II experiment
 # (36 arm moves from rest, tuned gains against K_D at 7.4%) for the rover and the planar model,
 # each run with the step-convergence check (--check-step: halving the step changes the metrics
-# by < 1%). Needs jq. About 15 CPU-minutes; TBB uses every core.
+# by < 1%), and the same four again with the model-predictive planner (--planner mpc), twice: the
+# arm's plans started where the last plan has it (the default) and at its measured state; without
+# the step check, which would triple their cost. Needs jq. About 20 CPU-minutes; TBB uses every core.
 #
 # Environment (defaults in brackets):
 #   BUILD_DIR  [build]  a configured build directory (fbverify is built in it); the runs' JSON
@@ -25,18 +27,34 @@ status=0
 check_option=()
 [ "$CHECK_STEP" = 1 ] && check_option=(--check-step)
 
-# run NAME GAINS KD_FACTOR TITLE: JSON in $tmp/NAME.json, figures docs/figures/sim-NAME-*.svg
+# run NAME GAINS KD_FACTOR TITLE [OPTION...]: JSON in $tmp/NAME.json, figures docs/figures/sim-NAME-*.svg
 run() {
   [ "$REUSE" = 1 ] && return
   echo "simulation-docs: $1" >&2
-  "$fbv" simulate "$2" --duration "$DURATION" --detune "$3" "${check_option[@]}" --json \
-    --svg "docs/figures/sim-$1" --sample-period 0.05 --title "$4" >"$tmp/$1.json" || status=1
+  local name=$1 gains=$2 kd=$3 title=$4
+  shift 4
+  local started=$SECONDS
+  "$fbv" simulate "$gains" --duration "$DURATION" --detune "$kd" --json \
+    --svg "docs/figures/sim-$name" --sample-period 0.05 --title "$title" "$@" >"$tmp/$name.json" || status=1
+  echo "$((SECONDS - started))" >"$tmp/$name.seconds"
 }
 [ "$REUSE" = 1 ] || cmake --build "$BUILD_DIR" -j"$(nproc)" --target fbverify >/dev/null
-run rover-tuned models/rover/gains-paper.yaml 1 "rover, tuned (eq. 62)"
-run rover-not-tuned models/rover/gains-paper.yaml 0.074 "rover, not tuned (K_D at 7.4%)"
-run planar-tuned models/planar/gains-paper.yaml 1 "planar, tuned (Table I)"
-run planar-not-tuned models/planar/gains-paper.yaml 0.074 "planar, not tuned (K_D at 7.4%)"
+run rover-tuned models/rover/gains-paper.yaml 1 "rover, tuned (eq. 62)" "${check_option[@]}"
+run rover-not-tuned models/rover/gains-paper.yaml 0.074 "rover, not tuned (K_D at 7.4%)" "${check_option[@]}"
+run planar-tuned models/planar/gains-paper.yaml 1 "planar, tuned (Table I)" "${check_option[@]}"
+run planar-not-tuned models/planar/gains-paper.yaml 0.074 "planar, not tuned (K_D at 7.4%)" "${check_option[@]}"
+run rover-tuned-mpc models/rover/gains-paper.yaml 1 "rover, tuned, planner" --planner mpc
+run rover-not-tuned-mpc models/rover/gains-paper.yaml 0.074 "rover, not tuned, planner" --planner mpc
+run planar-tuned-mpc models/planar/gains-paper.yaml 1 "planar, tuned, planner" --planner mpc
+run planar-not-tuned-mpc models/planar/gains-paper.yaml 0.074 "planar, not tuned, planner" --planner mpc
+run rover-tuned-mpc-measured models/rover/gains-paper.yaml 1 "rover, tuned, planner from the measured arm" \
+  --planner mpc --mpc-arm-start measured
+run rover-not-tuned-mpc-measured models/rover/gains-paper.yaml 0.074 "rover, not tuned, planner from the measured arm" \
+  --planner mpc --mpc-arm-start measured
+run planar-tuned-mpc-measured models/planar/gains-paper.yaml 1 "planar, tuned, planner from the measured arm" \
+  --planner mpc --mpc-arm-start measured
+run planar-not-tuned-mpc-measured models/planar/gains-paper.yaml 0.074 "planar, not tuned, planner from the measured arm" \
+  --planner mpc --mpc-arm-start measured
 
 # row NAME LABEL: one Table II row (averages over every move and active joint).
 row() {
@@ -49,6 +67,25 @@ row() {
 check() {
   jq -r 'if .step_check then "\([.step_check[].relative_change] | max * 100 | . * 1000 | round / 1000)% (\(if .step_check_passed then "passed" else "FAILED" end))" else "not run (CHECK_STEP=0)" end' "$tmp/$1.json"
 }
+# planned NAME LABEL: a row of the step/planner comparison, with the base's settling.
+planned() {
+  jq -r --arg name "$2" 'def f(n; d): if n == null then "-" else ((n * pow(10; d) | round) / pow(10; d) | tostring) end;
+    .summary as $s | "| \($name) | \(f($s.rms_error; 3)) | \(f($s.settling_time; 2)) | \(f($s.overshoot_percent; 3)) | "
+    + ([$s.mean_peak_passive | to_entries[] | "\(.key) \(f(.value; 4))"] | join(", "))
+    + " | \(f($s.base_settling_time; 2)) | \($s.base_unsettled)/\(.moves | length) | \($s.unsettled)/\($s.responses) |"' "$tmp/$1.json"
+}
+# comparison MODEL TUNED_LABEL: the four rows of one model, steps and planner.
+comparison() {
+  echo "| gains, reference | RMS error (rad) | settling time (s) | overshoot (%) | mean peak passive excursion (m, rad) | base settling time (s) | bases not settled | joints not settled |"
+  echo "|---|---|---|---|---|---|---|---|"
+  planned "$1-not-tuned" 'not tuned, steps'
+  planned "$1-not-tuned-mpc" 'not tuned, planner'
+  planned "$1-not-tuned-mpc-measured" 'not tuned, planner from the measured arm'
+  planned "$1-tuned" "$2, steps"
+  planned "$1-tuned-mpc" "$2, planner"
+  planned "$1-tuned-mpc-measured" "$2, planner from the measured arm"
+}
+seconds() { cat "$tmp/$1.seconds" 2>/dev/null || echo "?"; }
 start() { jq -r '.moves[0].start | to_entries | map("\(.key) = \(.value * 10000 | round / 10000)") | join(", ")' "$tmp/$1.json"; }
 
 {
@@ -124,6 +161,106 @@ TEXT
   echo "$(row planar-tuned 'tuned (Table I)') $(check planar-tuned) |"
   cat <<'TEXT'
 
+## The planner (`--planner mpc`)
+
+In the paper's runs the PID does not receive steps: a model-predictive motion planner feeds it
+desired joint trajectories (Section VI, (63)). `fbverify simulate GAINS --planner mpc` does the
+same (code: `include/fbv/simulate/mpc_planner.hpp`, `src/simulate/mpc_planner.cpp`; callers of
+`run_scenarios` set `SimulationOptions::planner`).
+
+- **Cost** (63): J = ∫₀^t_end ((x − x_ref)ᵀW(x − x_ref) + ẍ_a,dᵀRẍ_a,d) dt with the paper's
+  W = 0.01 I, R = 3 I and t_end = 0.2 s (`--mpc-state-weight`, `--mpc-accel-weight`,
+  `--mpc-horizon`). x is the positions of all n coordinates, no velocities: W is n × n in the
+  paper. x_ref is the target with the base at its equilibrium x_p* there.
+- **Simplified model**, the paper's perfect tracking: the active joints follow x_a,d(t) exactly
+  and the base answers through the passive rows of Hẍ + Cẋ + g = τ,
+  H_pp ẍ_p = τ_p − [H ẍ + C ẋ + g]_p at ẍ_p = 0, with τ_p the suspension force (7) and preload
+  of the closed loop, by fbverify's RNEA and CRBA (not MuJoCo), RK4 at 10 ms over the horizon
+  (`--mpc-model-step`).
+- **Plan.** A plan starts at the measured x_a, ẋ_a and ends at the target at rest at t0 + t_end:
+  the cubic Hermite curve between the two plus s²(1 − s)² Σ_k c_k s^k, s = (t − t0)/t_end, which
+  keeps the four end conditions for every c, so that the least-squares problem is unconstrained;
+  the default 2 coefficients per joint (`--mpc-shape-terms`) span every quintic with these end
+  conditions. Few parameters, because each costs one run of the simplified model per numeric
+  derivative; smooth, because R weighs the accelerations. The end at the target within the horizon
+  is our choice, not the paper's text: with the paper's weights a plan free to end anywhere barely
+  moves the arm, since the time scale of the trade between W and R, (r/w)^¼ ≈ 4 s, is twenty
+  times the horizon, over which the position term is negligible against the acceleration term.
+- **Solver.** Ceres' trust-region Levenberg–Marquardt (dense QR, at most 50 iterations,
+  `--mpc-max-iterations`) on the residuals √(ω_k h w)(x − x_ref) and √(ω_k h r)ẍ_a,d at the RK4
+  points (trapezoidal weights ω_k), whose sum of squares is the quadrature of J. Derivatives by
+  Ceres' forward differences: the simplified model is written in double. Every plan starts from
+  c = 0 (the cubic), so that plans depend only on the measured state: the same inputs give the
+  same trajectory (test `MpcPlanner.IsDeterministic`).
+- **Receding horizon.** Re-planned every 0.05 s (`--mpc-replan-period`, at most the horizon,
+  rounded to whole 0.2 ms steps) from the measured base state. The first plan starts at the
+  measured arm (at rest: x̃_a(0) = 0, as in the paper); the later ones start the arm where the
+  last plan has it (`--mpc-arm-start reference`, the default), which is the simplified model's
+  perfect-tracking assumption and keeps x_a,d continuous. `--mpc-arm-start measured` restarts
+  the arm's plan at its measured state instead, so that x̃_a and its rate are reset to 0 at every
+  re-plan: the planner then feeds the arm's state back around the PID, a loop the certificate
+  does not cover (rows "from the measured arm" below). Once every joint is within 0.001 (rad, m) of its target and
+  slower than 0.001 per s (`--mpc-arrival-tolerance`), planning stops and the PID holds the
+  target. The controller is the same (8)–(9) with x̃_a = x_a − x_a,d(t) and the rate ẋ_a − ẋ_a,d(t)
+  where K_D and 1/α act; with the target held it is the constant-target controller bit for bit
+  (test `MpcPlanner.HeldTargetIsTheConstantTargetControllerBitForBit`).
+- **Metrics** as for the steps, against the same targets, so that the rows compare. Added for
+  both: the **base settling time**, the time after which every passive coordinate stays within
+  0.001 (m, rad) of x_p* at the target, averaged over the moves whose base settled within the run
+  ("bases not settled" counts the others). The band is absolute: a band relative to the excursion
+  would tighten with the excursion the planner changes.
+
+### Table II with and without the planner
+
+Averages over the 36 moves and every active joint, as above; the planner rows are run without the
+step check.
+
+TEXT
+  echo "**Rover** (paper, Gazebo, with its planner: not tuned 0.305 rad, 2.391 s, 32.799 %; tuned 0.184 rad, 2.047 s, 0.004 %; no base numbers published)"
+  echo
+  comparison rover 'tuned (eq. 62)'
+  echo
+  echo "**Planar model** (not in the paper's Table II)"
+  echo
+  comparison planar 'tuned (Table I)'
+  echo
+  echo "Wall time of the runs here (36 moves, ${DURATION} s each, all cores), rover not tuned, tuned, planar not tuned, tuned: planner $(seconds rover-not-tuned-mpc), $(seconds rover-tuned-mpc), $(seconds planar-not-tuned-mpc), $(seconds planar-tuned-mpc) s; planner from the measured arm $(seconds rover-not-tuned-mpc-measured), $(seconds rover-tuned-mpc-measured), $(seconds planar-not-tuned-mpc-measured), $(seconds planar-tuned-mpc-measured) s; steps, with their step check (three runs): $(seconds rover-not-tuned), $(seconds rover-tuned), $(seconds planar-not-tuned), $(seconds planar-tuned) s."
+  cat <<'TEXT'
+
+Reading these rows:
+
+- **The suspension settles sooner with the planner**, the effect the paper reports, on both
+  models and for both gains: on the rover every base coordinate is within 1 mm or 1 mrad of x_p*
+  after about 0.7 s (tuned) and 1.3 s (not tuned) on average, against about 7 s after a step; on
+  the planar model after about 7.3 s against 10 to 12 s, and there every base settles within the
+  run, where 7 and 8 of 36 did not after steps. The joints settle sooner too (rover 1.3 s against
+  9.4 s, tuned): the plans start at the arm's state, so the integral (9) does not get the kick
+  −x̃_a(0)/α of a step, whose slow unwinding (≈ K_P/K_I) drags the arm, and with it the base's
+  equilibrium, long after the move. How much of the effect is J's base term, rather than the
+  smooth reference as such, these runs do not separate (W = 0.01 weighs the base lightly).
+- **The base swings further with the planner**: the mean peak excursions are larger (rover tuned:
+  pitch about 0.068 rad against 0.054 rad). A plan reaches the target within the 0.2 s horizon,
+  a faster move than the PID's own response to a step: a larger, shorter swing of the base.
+- **Tuned against not tuned, with the planner**, the paper's comparison: on the rover the tuned
+  gains settle about 0.3 s sooner (1.30 s against 1.60 s; the paper: 2.047 s against 2.391 s) and
+  overshoot far less (7.2% against 36.9%; the paper: 0.004% against 32.8%); the RMS errors are
+  close (0.085 against 0.091 rad; the paper: 0.184 against 0.305). The ordering of all three
+  columns is the paper's, the magnitudes are not: another plant (this rigid model, not the
+  paper's Gazebo rover), another plan parameterisation, no actuator limits. Our tuned runs
+  overshoot because a plan gets to the target in 0.2 s, faster than the arm can follow.
+- **From the measured arm** (`--mpc-arm-start measured`): with the tuned gains it works too
+  (the joints settle sooner and overshoot more; the rover's base settles a little later, the
+  planar base sooner, in about 3.4 s); with K_D at 7.4% it fails: the rover
+  overshoots about 490% and 25 of 36 bases never settle, the planar arm swings through whole
+  turns (RMS 8.6 rad). Restarting the plan at the measured arm zeroes x̃_a and its rate every
+  0.05 s, so the D term never acts on the arm's velocity across a re-plan, and the planner closes
+  a loop around the PID that the certificate does not cover. Hence the default.
+- **Cost.** A plan stops once the arm has arrived, so a move that settles late re-plans longer.
+  The planner's share of a run's wall time is its difference to a third of the step run (which
+  runs three times with its step check); both share the machine with whatever else runs.
+TEXT
+  cat <<'TEXT'
+
 ## Fig. 6: errors over time, all 36 moves overlaid
 
 Active joint errors x_a − x_a,d and base angle errors x_p − x_p* (x_p* the base equilibrium at
@@ -135,6 +272,14 @@ the target; heights are left out, as in the paper's figure).
 | rover, base | ![](figures/sim-rover-not-tuned-base.svg) | ![](figures/sim-rover-tuned-base.svg) |
 | planar, joints | ![](figures/sim-planar-not-tuned-joints.svg) | ![](figures/sim-planar-tuned-joints.svg) |
 | planar, base | ![](figures/sim-planar-not-tuned-base.svg) | ![](figures/sim-planar-tuned-base.svg) |
+| rover, joints, planner | ![](figures/sim-rover-not-tuned-mpc-joints.svg) | ![](figures/sim-rover-tuned-mpc-joints.svg) |
+| rover, base, planner | ![](figures/sim-rover-not-tuned-mpc-base.svg) | ![](figures/sim-rover-tuned-mpc-base.svg) |
+| planar, joints, planner | ![](figures/sim-planar-not-tuned-mpc-joints.svg) | ![](figures/sim-planar-tuned-mpc-joints.svg) |
+| planar, base, planner | ![](figures/sim-planar-not-tuned-mpc-base.svg) | ![](figures/sim-planar-tuned-mpc-base.svg) |
+| rover, joints, planner from the measured arm | ![](figures/sim-rover-not-tuned-mpc-measured-joints.svg) | ![](figures/sim-rover-tuned-mpc-measured-joints.svg) |
+| rover, base, planner from the measured arm | ![](figures/sim-rover-not-tuned-mpc-measured-base.svg) | ![](figures/sim-rover-tuned-mpc-measured-base.svg) |
+| planar, joints, planner from the measured arm | ![](figures/sim-planar-not-tuned-mpc-measured-joints.svg) | ![](figures/sim-planar-tuned-mpc-measured-joints.svg) |
+| planar, base, planner from the measured arm | ![](figures/sim-planar-not-tuned-mpc-measured-base.svg) | ![](figures/sim-planar-tuned-mpc-measured-base.svg) |
 
 ## Reading the comparison
 

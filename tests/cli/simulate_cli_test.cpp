@@ -75,9 +75,10 @@ TEST(SimulateCli, HalvingTheStepChangesTheMetricsByLessThanOnePercent) {
 // together and need the planner.
 TEST(SimulateCli, PlannerRunRecordsItsOptionsAndRejectsInconsistentOnes) {
   const ScratchDir dir;
-  const nlohmann::json planned = simulate_json(dir, "--planner mpc --mpc-horizon 0.3");
+  const nlohmann::json planned = simulate_json(dir, "--planner mpc --mpc-horizon 0.3 --mpc-arm-start measured");
   EXPECT_EQ(planned["planner"]["kind"], "mpc");
   EXPECT_EQ(planned["planner"]["horizon"], 0.3);
+  EXPECT_EQ(planned["planner"]["arm_start"], "measured");
   EXPECT_EQ(planned["summary"]["responses"], 4);
   EXPECT_TRUE(planned["summary"].contains("base_settling_time"));
   EXPECT_TRUE(planned["moves"][0].contains("base_settling_time"));
