@@ -1,12 +1,12 @@
 // The paper's model-predictive trajectory planner (Section VI, (63)): the desired joint
-// trajectory x_a,d(t) that the PID tracks, re-planned from the measured state every
-// replan_period (the base from its measurement, the arm as MpcOptions::arm_start says). A plan minimises, by Ceres' Levenberg-Marquardt,
+// trajectory x_a,d(t) that the PID tracks, re-planned every replan_period from the measured
+// base (the arm as MpcOptions::arm_start says). A plan minimises, by Ceres' Levenberg-Marquardt,
 //   J = int_0^t_end ((x - x_ref)' W (x - x_ref) + xdd_a,d' R xdd_a,d) dt,   W = w I, R = r I,
 // on positions only (W is n x n in the paper), x_ref = (x_p* at the target, the target), over a
 // simplified model: the active joints follow x_a,d exactly and the base answers through the
 // passive rows of H xdd + C xd + g = tau with the suspension force (7). A plan is a quintic-like
-// curve that starts at the measured (x_a, xd_a) and ends at the target at rest at t0 + t_end;
-// the optimiser chooses its shape (docs/simulation.md, "The planner").
+// curve that starts at the arm's (x_a, xd_a) and ends at the target at rest at t0 + t_end; the
+// optimiser chooses its shape (docs/simulation.md, "The planner").
 #pragma once
 
 #include <Eigen/Core>
@@ -30,7 +30,7 @@ struct MpcOptions {
   int shape_terms = 2;              // free coefficients per active joint (2: the general quintic)
   double model_step = 0.01;         // RK4 step of the simplified model, s
   // Re-planning stops, and the PID holds the target, once every active joint is within this
-  // distance of it (rad, m) and slower than this (per s): the plans are then the target itself.
+  // distance of it (rad, m) and slower than this (per s): the plans would be the target itself.
   double arrival_tolerance = 1e-3;
   int max_iterations = 50;  // Levenberg-Marquardt iterations per plan
   PlanStart arm_start = PlanStart::kReference;
@@ -53,7 +53,8 @@ struct PlannedReference {
 // x_ref of (63): the base equilibrium at the target (base_equilibrium: InputError if none), the target.
 Eigen::VectorXd mpc_reference_state(const RobotModel& robot, const Eigen::VectorXd& target);
 
-// The plan from the measured state (x, xd) at t0 towards x_ref; deterministic.
+// The plan from the state (x, xd) at t0 towards x_ref (the base's part is predicted from x, xd;
+// the arm's is where the plan starts); deterministic.
 PlannedReference plan_reference(const RobotModel& robot, const Eigen::VectorXd& x_ref, double t0,
                                 const Eigen::VectorXd& x, const Eigen::VectorXd& xd, const MpcOptions& options);
 
