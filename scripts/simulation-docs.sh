@@ -4,7 +4,8 @@
 # each run with the step-convergence check (--check-step: halving the step changes the metrics
 # by < 1%), and the same four again with the model-predictive planner (--planner mpc), twice: the
 # arm's plans started where the last plan has it (the default) and at its measured state; without
-# the step check, which would triple their cost. Needs jq. About 20 CPU-minutes; TBB uses every core.
+# the step check, which would triple their cost. Needs jq. About 16 minutes on
+# 2 busy cores, more than half of it the planner runs; TBB uses every core.
 #
 # Environment (defaults in brackets):
 #   BUILD_DIR  [build]  a configured build directory (fbverify is built in it); the runs' JSON
