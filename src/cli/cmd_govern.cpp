@@ -15,7 +15,6 @@
 #include "fbv/govern/move_figures.hpp"
 #include "fbv/govern/schedule_file.hpp"
 #include "fbv/io/input_error.hpp"
-#include "fbv/region/region_file.hpp"
 #include "fbv/simulate/experiment.hpp"
 #include "fbv/simulate/mujoco_model.hpp"
 
@@ -74,15 +73,6 @@ Eigen::VectorXd configuration(const RobotModel& robot, const std::string& text, 
     q[j] = v;
   }
   return q;
-}
-
-RegionResult region_of(const GovernArgs& a) {
-  if (!a.region_json.empty()) return RegionFile::read(a.region_json);
-  const ConstantsOptions copts = constants_options(a.search, a.json);
-  const GainsOnModel in = load_gains_on_model(a.gains, a.model, copts);
-  RegionOptions ro;
-  ro.time_limit_seconds = a.search.time_limit;
-  return compute_region(in.robot, in.gains, in.alpha_enclosure, in.report, copts, {}, ro);
 }
 
 std::string joints(const RobotModel& robot, const Eigen::VectorXd& q) {
@@ -145,7 +135,7 @@ int govern_command(const GovernArgs& a) {
   const RobotModel robot = load_model(model_of_gains(a.gains, a.model));
   if (robot.n_active == 0) throw InputError({robot.model_file.string()}, "the model has no active joints to move");
   const PidController controller = pid_controller(load_gains(a.gains, robot), arm_start(robot));
-  const RegionResult region = region_of(a);
+  const RegionResult region = region_of_gains(a.region_json, a.gains, a.model, a.search, a.json, {});
   const ReferenceGovernor governor(robot, region, controller, a.region_json.empty() ? a.gains : a.region_json);
   if (a.cross_check == 0) return schedule_command(a, robot, governor);
   if (!region.guaranteed) {

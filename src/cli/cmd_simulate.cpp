@@ -192,16 +192,10 @@ int simulate_command(const SimulateArgs& a) {
   return ok ? exit_code::kSuccess : exit_code::kNotCertified;
 }
 
-// --from-region: the region sampled (read from --region-json, else computed as `fbverify region`
-// does, both slices), and its level replaced by --level when given.
+// --from-region: the region sampled (both slices when computed), its level replaced by --level
+// when given.
 RegionResult region_of(const SimulateArgs& a) {
-  if (!a.region_json.empty()) return RegionFile::read(a.region_json);
-  const ConstantsOptions copts = constants_options(a.search, a.json);
-  const GainsOnModel in = load_gains_on_model(a.gains, a.model, copts);
-  RegionOptions ro;
-  ro.time_limit_seconds = a.search.time_limit;
-  return compute_region(in.robot, in.gains, in.alpha_enclosure, in.report, copts,
-                        {Slice::kActiveRest, Slice::kPassiveRest}, ro);
+  return region_of_gains(a.region_json, a.gains, a.model, a.search, a.json, {Slice::kActiveRest, Slice::kPassiveRest});
 }
 
 std::string trajectory_line(const RobotModel& robot, std::size_t index, const RegionTrajectory& t) {

@@ -13,6 +13,7 @@
 #include "fbv/exit_codes.hpp"
 #include "fbv/gains/gains.hpp"
 #include "fbv/io/input_error.hpp"
+#include "fbv/region/region_file.hpp"
 
 namespace fbv::cli {
 namespace {
@@ -151,6 +152,16 @@ GainsOnModel load_gains_on_model(const std::string& gains_file, const std::strin
   g.alpha_enclosure = alpha.enclosure;
   g.alpha_chosen = alpha.chosen;
   return g;
+}
+
+RegionResult region_of_gains(const std::string& region_json, const std::string& gains_file, const std::string& model_file,
+                             const SearchArgs& search, bool json, const std::vector<Slice>& slices) {
+  if (!region_json.empty()) return RegionFile::read(region_json);
+  const ConstantsOptions copts = constants_options(search, json);
+  const GainsOnModel in = load_gains_on_model(gains_file, model_file, copts);
+  RegionOptions ro;
+  ro.time_limit_seconds = search.time_limit;
+  return compute_region(in.robot, in.gains, in.alpha_enclosure, in.report, copts, slices, ro);
 }
 
 int guarded(const std::function<int()>& body) {

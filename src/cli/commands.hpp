@@ -11,6 +11,7 @@
 #include "fbv/constants/constants.hpp"
 #include "fbv/certify/sweep.hpp"
 #include "fbv/gains/gains.hpp"
+#include "fbv/region/region.hpp"
 #include "fbv/report/result_file.hpp"
 
 namespace fbv::cli {
@@ -59,6 +60,12 @@ struct GainsOnModel {
 };
 GainsOnModel load_gains_on_model(const std::string& gains_file, const std::string& model_file,
                                  const ConstantsOptions& options);
+
+// The region `simulate --from-region` samples and `govern` governs: read from `region_json`
+// (region.json of `region --out`) when given, else computed as `fbverify region` computes it, with
+// these slices and the search options.
+RegionResult region_of_gains(const std::string& region_json, const std::string& gains_file, const std::string& model_file,
+                             const SearchArgs& search, bool json, const std::vector<Slice>& slices);
 
 // The model file loaded as every command loads it: its warnings on stderr (one line each, file
 // and line first), or, with `--strict`, the first warning an InputError (exit 3).
