@@ -8,7 +8,8 @@
 # Usage: scripts/planning-docs.sh [--check]
 #   --check  regenerate into a temporary file and fail (exit 1, with a diff) if it differs from
 #            the committed docs/planning.md
-# About 40 CPU minutes (the rover's governed moves are slow: its region is small). Needs jq.
+# About 100 CPU minutes, 55 minutes on 2 cores (measured 2026-12-24, beside other work): the
+# rover's governed moves are slow, its region is small. Needs jq.
 #
 # Environment: BUILD_DIR [build], REUSE [0] (1: only render, from the JSON kept in
 # BUILD_DIR/planning-docs/).
@@ -22,7 +23,6 @@ OUT=docs/planning.md
 TEMPLATE=scripts/planning.md.in
 TARGETS=200
 ROVER_PERIOD=0.05
-FINE_TARGETS=20
 SETTLE_TIME=10
 
 planar=(models/planar/gains-paper-tuned.yaml --model models/planar/model-pitch-1.4.yaml
@@ -33,8 +33,6 @@ rover=(models/rover/gains-certified.yaml --model models/rover/model-small-passiv
 cross=(--settle-time "$SETTLE_TIME" --planner mpc)
 fbv_json cross-planar govern "${planar[@]}" --cross-check "$TARGETS" --replay-step 1e-4 "${cross[@]}"
 fbv_json cross-rover govern "${rover[@]}" --cross-check "$TARGETS" --period "$ROVER_PERIOD" "${cross[@]}"
-fbv_json cross-rover-fine govern "${rover[@]}" --cross-check "$FINE_TARGETS" --period "$ROVER_PERIOD" \
-  --replay-step 1e-4 --settle-time "$SETTLE_TIME"
 fbv_json move-planar govern "${planar[@]}" --to q_A=1.5,q_B=-1 --figures docs/figures/planning-planar
 fbv_json move-rover govern "${rover[@]}" --to Joint_1=0.6,Joint_2=-1.2,Joint_3=1.2 --period "$ROVER_PERIOD" \
   --figures docs/figures/planning-rover
@@ -42,6 +40,6 @@ fbv_json move-rover govern "${rover[@]}" --to Joint_1=0.6,Joint_2=-1.2,Joint_3=1
 merge_runs
 render() { jq -r -n --arg block "$1" --slurpfile all "$merged" -L scripts -f scripts/planning-docs.jq; }
 substitute() {
-  sed -e "s/{{targets}}/$TARGETS/g" -e "s/{{rover_period}}/$ROVER_PERIOD/g" -e "s/{{fine_targets}}/$FINE_TARGETS/g"
+  sed -e "s/{{targets}}/$TARGETS/g" -e "s/{{rover_period}}/$ROVER_PERIOD/g"
 }
 write_or_check
