@@ -127,7 +127,8 @@ MuJoCo's mass matrix and bias forces equal fbverify's to 1e-9 at random states).
   |x − x_d| stays within 2% of the step (averaged over the responses that settle within the run);
   overshoot, the largest excursion past the target in percent of the step. Beyond Table II: the
   peak |x_p| of each passive coordinate (mean over the moves of each move's peak; compare with the
-  domain D the certificate covers) and the number of moves that left D.
+  domain D the certificate covers) and the number of moves that left D (a continuous joint's
+  range is one period: every angle of it is in D).
 - **Integrator.** Classical RK4 on the whole closed-loop state (x, ẋ, â), the forces evaluated at
   every stage (a continuous-time controller, as in the theorem: no zero-order hold), step 0.2 ms.
   MuJoCo's own `mj_step` would hold `qfrc_applied` over the step and cannot integrate â. The

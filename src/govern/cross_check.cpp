@@ -41,8 +41,7 @@ MoveTrace replay(const RobotModel& robot, const MujocoModel& mujoco, const Refer
       }
       const double w_over_level = w(s) / level;
       out.max_w = std::fmax(out.max_w, w_over_level);
-      for (int j = 0; j < robot.nq(); ++j)  // a continuous joint's range covers every angle
-        out.left_domain = out.left_domain || (!robot.coordinates[j].periodic() && !robot.coordinates[j].range.contains(s.x[j]));
+      for (int j = 0; j < robot.nq(); ++j) out.left_domain = out.left_domain || !robot.coordinates[j].admits(s.x[j]);
       if ((i == 0 && k == 0) || (k > 0 && ++step % sample_every == 0)) {
         out.t.push_back(static_cast<double>(step) * h);
         out.w.push_back(w_over_level);

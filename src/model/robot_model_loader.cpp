@@ -638,6 +638,12 @@ RobotModel load_robot_model(const std::filesystem::path& model_file, const Model
   return Loader(model_file, options).load();
 }
 
+std::string coordinate_values(const RobotModel& robot, const Eigen::VectorXd& x, int first, int digits) {
+  std::string s;
+  for (Eigen::Index i = 0; i < x.size(); ++i) s += fmt::format(" {}={:.{}g}", robot.coordinates[first + i].name, x[i], digits);
+  return s;
+}
+
 RobotModel with_passive_domain_scaled(const RobotModel& robot, double s) {
   RobotModel r = robot;
   RoundingScope rounding;

@@ -16,8 +16,6 @@ namespace {
 // visibly (the suspensions' stiffnesses are >= 100 N/m), far above Newton's rounding floor.
 constexpr double kEquilibriumResidual = 1e-9;
 
-bool inside(const Interval& range, double v) { return range.lower() <= v && v <= range.upper(); }
-
 std::vector<double> column(const std::vector<ClosedLoopState>& trajectory, int coordinate) {
   std::vector<double> v;
   v.reserve(trajectory.size());
@@ -33,7 +31,7 @@ ScenarioResult score(const RobotModel& robot, const Scenario& scenario, const st
   r.peak_passive = Eigen::VectorXd::Zero(np);
   r.diverged = !trajectory.back().x.allFinite() || !trajectory.back().xd.allFinite();
   for (const auto& s : trajectory) {
-    for (int i = 0; i < robot.nq(); ++i) r.left_domain = r.left_domain || !inside(robot.coordinates[i].range, s.x[i]);
+    for (int i = 0; i < robot.nq(); ++i) r.left_domain = r.left_domain || !robot.coordinates[i].admits(s.x[i]);
     if (s.x.allFinite()) r.peak_passive = r.peak_passive.cwiseMax(s.x.head(np).cwiseAbs());
   }
   if (!r.diverged) {
@@ -63,12 +61,11 @@ Eigen::VectorXd base_equilibrium(const RobotModel& robot, const Eigen::VectorXd&
   x << Eigen::VectorXd::Zero(np), x_a;
   const ModelTpl<double> point = robot.rigid.cast<double>();
   const auto solved = newton_passive_equilibrium(robot, point, x);
-  std::string arm;
-  for (int j = 0; j < robot.n_active; ++j) arm += fmt::format(" {}={:.6g}", robot.coordinates[np + j].name, x_a[j]);
+  const std::string arm = coordinate_values(robot, x_a, np);
   if (!solved) throw InputError({robot.model_file.string()}, "no base equilibrium found for the arm at" + arm);
   const double residual = passive_equilibrium_residual<double>(robot, point, *solved).norm();
   bool in_domain = true;
-  for (int i = 0; i < np; ++i) in_domain = in_domain && inside(robot.coordinates[i].range, (*solved)[i]);
+  for (int i = 0; i < np; ++i) in_domain = in_domain && robot.coordinates[i].admits((*solved)[i]);
   if (!(residual <= kEquilibriumResidual) || !in_domain)
     throw InputError({robot.model_file.string()},
                      fmt::format("no base equilibrium inside the passive domain for the arm at{} (Newton's method "

@@ -28,6 +28,8 @@ struct Coordinate {
   std::string range_source;  // "model file", "URDF limit", "continuous joint: [-pi, pi]"
   // A continuous joint: its range is one period, so every angle is in the domain.
   bool periodic() const { return range_source.rfind("continuous", 0) == 0; }
+  // Whether the value lies in the domain D along this coordinate (every angle, if periodic).
+  bool admits(double v) const { return periodic() || range.contains(v); }
 };
 
 struct LockedJoint {
@@ -131,6 +133,10 @@ RobotModel with_payload(const RobotModel& robot, const Payload& payload);
 RobotModel at_payload(const RobotModel& robot, const PayloadPoint& point);
 // The robot on a passive domain scaled by s about the rest point x_p = 0 (active ranges kept).
 RobotModel with_passive_domain_scaled(const RobotModel& robot, double s);
+
+// " name=value" for each x[i], named by coordinate first + i, to `digits` significant digits: the
+// configurations that messages and summaries print.
+std::string coordinate_values(const RobotModel& robot, const Eigen::VectorXd& x, int first, int digits = 6);
 
 // Throws InputError (file, entry, line, column) if a suspension entry has a partial operation
 // (sqrt, log, division, negative power, tan) that may leave its domain over the passive domain
