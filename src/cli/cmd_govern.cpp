@@ -75,12 +75,6 @@ Eigen::VectorXd configuration(const RobotModel& robot, const std::string& text, 
   return q;
 }
 
-std::string joints(const RobotModel& robot, const Eigen::VectorXd& q) {
-  std::string s;
-  for (Eigen::Index j = 0; j < q.size(); ++j) s += fmt::format(" {}={:.6g}", robot.coordinates[robot.n_passive + j].name, q[j]);
-  return s;
-}
-
 CrossCheckOptions cross_check_options(const GovernArgs& a) {
   CrossCheckOptions o;
   o.targets = a.cross_check;
@@ -116,7 +110,7 @@ int schedule_command(const GovernArgs& a, const RobotModel& robot, const Referen
     std::cout << schedule_json(robot, governor, s, source).dump(2) << "\n";
   } else {
     std::cout << fmt::format("region: GUARANTEED, sound level {:.6g}; from{} at rest to{}\n", governor.region().sound.level,
-                             joints(robot, start), joints(robot, target));
+                             coordinate_values(robot, start, robot.n_passive), coordinate_values(robot, target, robot.n_passive));
     double worst = 0;
     for (const auto& p : s.set_points) worst = std::fmax(worst, p.bound);
     if (s.reached())

@@ -76,20 +76,14 @@ std::string table_row(const std::string& label, double rms, double settling, dou
   return row;
 }
 
-std::string joint_values(const RobotModel& robot, const Eigen::VectorXd& x, int first) {
-  std::string s;
-  for (Eigen::Index i = 0; i < x.size(); ++i) s += fmt::format(" {}={:.4g}", robot.coordinates[first + i].name, x[i]);
-  return s;
-}
-
 void print_summary(const RobotModel& robot, const SimulateArgs& a, const PidController& controller,
                    const std::vector<Scenario>& scenarios, const Run& r) {
   const int np = robot.n_passive;
   std::cout << fmt::format("model {} ({} passive, {} active), gains {}: alpha {:g}, K_D x {:g}\n", robot.name, np,
                            robot.n_active, a.gains, controller.alpha, a.detune);
   std::cout << fmt::format("{} moves from rest at{}, base at equilibrium{}, a^(0) = 0\n", scenarios.size(),
-                           joint_values(robot, scenarios.front().initial.x.tail(robot.n_active), np),
-                           joint_values(robot, scenarios.front().initial.x.head(np), 0));
+                           coordinate_values(robot, scenarios.front().initial.x.tail(robot.n_active), np, 4),
+                           coordinate_values(robot, scenarios.front().initial.x.head(np), 0, 4));
   std::cout << fmt::format("targets: Latin hypercube over the active domain (seed {}); RK4, step {:g} s, {:g} s\n",
                            a.seed, a.time_step, a.duration);
   if (a.planner == "mpc")
@@ -105,7 +99,7 @@ void print_summary(const RobotModel& robot, const SimulateArgs& a, const PidCont
       const MoveMeans means = move_means(m);
       std::cout << table_row(fmt::format("move {}", k + 1), means.rms_error, means.settling_time, means.overshoot_percent,
                              m.peak_passive)
-                << "  target" << joint_values(robot, scenarios[k].target, np) << (m.diverged ? "  DIVERGED" : "")
+                << "  target" << coordinate_values(robot, scenarios[k].target, np, 4) << (m.diverged ? "  DIVERGED" : "")
                 << (m.left_domain ? "  (left D)" : "") << "\n";
     }
   const ExperimentSummary& s = r.summary;
@@ -206,7 +200,7 @@ std::string trajectory_line(const RobotModel& robot, std::size_t index, const Re
   if (!t.converged && !t.diverged) why += " NOT CONVERGED";
   return fmt::format("  #{} ({}){}: x ={}, xdot ={}; V(0) = {:.9g}, max V(t > 0) = {:.9g} at t = {:.4g} s "
                      "(relative {:+.3g}); V(T) = {:.3g}, final ||x~|| = {:.3g}, ||xdot|| = {:.3g}",
-                     index, to_string(t.sample.slice), why, joint_values(robot, s.x, 0), joint_values(robot, s.xd, 0),
+                     index, to_string(t.sample.slice), why, coordinate_values(robot, s.x, 0, 4), coordinate_values(robot, s.xd, 0, 4),
                      t.lyapunov.initial, t.lyapunov.max_after_start, t.lyapunov.time_of_max,
                      t.lyapunov.relative_increase, t.lyapunov.final, t.final_position_error, t.final_velocity);
 }
@@ -243,8 +237,8 @@ int from_region_command(const SimulateArgs& a) {
     const RegionCheckOptions& check = options.check;
     print_region_header(c.region, c.sampled);
     std::cout << fmt::format("model {}, gains {}: alpha {:g}; target{}, base equilibrium{}; a~(0) = 0 (a^ = K_I^-1 g_a(x_d))\n",
-                             robot.name, a.gains, controller.alpha, joint_values(robot, c.target, np),
-                             joint_values(robot, c.base_equilibrium, 0));
+                             robot.name, a.gains, controller.alpha, coordinate_values(robot, c.target, np, 4),
+                             coordinate_values(robot, c.base_equilibrium, 0, 4));
     std::cout << fmt::format("{} initial states (seed {}), RK4 step {:g} s, {:g} s each; V (15) must stay <= V(0) + {:g} |V(0)| "
                              "+ {:g}; converged: V(T) <= {:g} V(0) (V - V(x_d) throughout)\n\n",
                              c.trajectories.size(), a.seed, a.time_step, a.duration, check.lyapunov.relative,

@@ -36,13 +36,6 @@ std::optional<IntervalVectorX> proven_equilibrium(const RobotModel& robot, const
   return std::nullopt;
 }
 
-std::string joints(const RobotModel& robot, const Eigen::VectorXd& x_a) {
-  std::string s;
-  for (Eigen::Index j = 0; j < x_a.size(); ++j)
-    s += fmt::format("{}{}={:.6g}", j ? " " : "", robot.coordinates[robot.n_passive + j].name, x_a[j]);
-  return s;
-}
-
 }  // namespace
 
 ReferenceGovernor::ReferenceGovernor(const RobotModel& robot, const RegionResult& region, const PidController& controller,
@@ -67,7 +60,8 @@ std::string ReferenceGovernor::unusable(const Eigen::VectorXd& set_point) const 
                          c.name, set_point[j], margin_, c.range.lower(), c.range.upper());
   }
   if (!proven_equilibrium(robot_, set_point))
-    return "no base equilibrium inside the passive domain is proven for the arm at " + joints(robot_, set_point);
+    return "no base equilibrium inside the passive domain is proven for the arm at" +
+           coordinate_values(robot_, set_point, robot_.n_passive);
   return "";
 }
 
@@ -86,7 +80,7 @@ SetPointCheck ReferenceGovernor::check(const ClosedLoopState& s, const Eigen::Ve
   }
   const auto x_d = proven_equilibrium(robot_, set_point);
   if (!x_d) {
-    c.why = "no base equilibrium proven for the arm at " + joints(robot_, set_point);
+    c.why = "no base equilibrium proven for the arm at" + coordinate_values(robot_, set_point, robot_.n_passive);
     return c;
   }
   RoundingScope rounding;
