@@ -57,12 +57,14 @@ run planar-tuned-mpc-measured models/planar/gains-paper.yaml 1 "planar, tuned, p
 run planar-not-tuned-mpc-measured models/planar/gains-paper.yaml 0.074 "planar, not tuned, planner from the measured arm" \
   --planner mpc --mpc-arm-start measured
 
+# The columns both tables begin with: the label, RMS error, settling time, overshoot and the mean
+# peak passive excursions (f rounds to d decimals, "-" for none); the rest of a row follows it.
+metrics='def f(n; d): if n == null then "-" else ((n * pow(10; d) | round) / pow(10; d) | tostring) end;
+    .summary as $s | "| \($name) | \(f($s.rms_error; 3)) | \(f($s.settling_time; 2)) | \(f($s.overshoot_percent; 3)) | "
+    + ([$s.mean_peak_passive | to_entries[] | "\(.key) \(f(.value; 4))"] | join(", "))'
 # row NAME LABEL: one Table II row (averages over every move and active joint).
 row() {
-  jq -r --arg name "$2" 'def f(n; d): if n == null then "-" else ((n * pow(10; d) | round) / pow(10; d) | tostring) end;
-    .summary as $s | "| \($name) | \(f($s.rms_error; 3)) | \(f($s.settling_time; 2)) | \(f($s.overshoot_percent; 3)) | "
-    + ([$s.mean_peak_passive | to_entries[] | "\(.key) \(f(.value; 4))"] | join(", "))
-    + " | \($s.unsettled)/\($s.responses) | \($s.left_domain) |"' "$tmp/$1.json"
+  jq -r --arg name "$2" "$metrics"' + " | \($s.unsettled)/\($s.responses) | \($s.left_domain) |"' "$tmp/$1.json"
 }
 # check NAME: the largest relative change of a metric when the step is halved.
 check() {
@@ -70,10 +72,8 @@ check() {
 }
 # planned NAME LABEL: a row of the step/planner comparison, with the base's settling.
 planned() {
-  jq -r --arg name "$2" 'def f(n; d): if n == null then "-" else ((n * pow(10; d) | round) / pow(10; d) | tostring) end;
-    .summary as $s | "| \($name) | \(f($s.rms_error; 3)) | \(f($s.settling_time; 2)) | \(f($s.overshoot_percent; 3)) | "
-    + ([$s.mean_peak_passive | to_entries[] | "\(.key) \(f(.value; 4))"] | join(", "))
-    + " | \(f($s.base_settling_time; 2)) | \($s.base_unsettled)/\(.moves | length) | \($s.unsettled)/\($s.responses) |"' "$tmp/$1.json"
+  jq -r --arg name "$2" "$metrics"' + " | \(f($s.base_settling_time; 2)) | \($s.base_unsettled)/\(.moves | length) | \($s.unsettled)/\($s.responses) |"' \
+    "$tmp/$1.json"
 }
 # comparison MODEL TUNED_LABEL: the four rows of one model, steps and planner.
 comparison() {
