@@ -83,11 +83,16 @@ SetPointCheck ReferenceGovernor::check(const ClosedLoopState& s, const Eigen::Ve
     c.why = "no base equilibrium proven for the arm at" + coordinate_values(robot_, set_point, robot_.n_passive);
     return c;
   }
+  return check_at(s, *x_d);
+}
+
+SetPointCheck ReferenceGovernor::check_at(const ClosedLoopState& s, const IntervalVectorX& x_d) const {
+  SetPointCheck c;
   RoundingScope rounding;
   const int n = robot_.nq(), na = robot_.n_active;
   IntervalVectorX x_tilde(n), x_dot(n);
   for (int i = 0; i < n; ++i) {
-    x_tilde[i] = Interval(s.x[i]) - (*x_d)[i];
+    x_tilde[i] = Interval(s.x[i]) - x_d[i];
     x_dot[i] = Interval(s.xd[i]);
   }
   // alpha/2 a~' K_I a~ with a~ = a^ - K_I^-1 g_a(x_d): = alpha/2 (K_I a^ - g_a)' K_I^-1 (K_I a^ - g_a)
@@ -96,7 +101,7 @@ SetPointCheck ReferenceGovernor::check(const ClosedLoopState& s, const Eigen::Ve
     c.why = "lambda_min(K_I) is not proven positive";
     return c;
   }
-  const IntervalVectorX g = effective_gravity<Interval>(robot_, robot_.rigid, *x_d);
+  const IntervalVectorX g = effective_gravity<Interval>(robot_, robot_.rigid, x_d);
   Interval residual2(0.0);
   for (int i = 0; i < na; ++i) {
     Interval r = -g[robot_.n_passive + i];
@@ -136,6 +141,11 @@ GovernedSchedule ReferenceGovernor::schedule(const MujocoModel& mujoco, const Cl
   out.start_set_point = from_set_point;
   out.set_points.push_back({from.t, from_set_point, 0.0, start.bound});
   if (from_set_point == target) out.time_reached = from.t;
+  const auto target_equilibrium = proven_equilibrium(robot_, target);
+  if (!target_equilibrium) {  // unusable(target) proved it: only a changed proof gets here
+    out.refused = "the target: no base equilibrium proven";
+    return out;
+  }
   const long steps_per_period = std::max(1L, std::lround(options.period / options.time_step));
   const SimulationOptions segment{.time_step = options.time_step,
                                   .duration = static_cast<double>(steps_per_period) * options.time_step};
@@ -171,7 +181,7 @@ GovernedSchedule ReferenceGovernor::schedule(const MujocoModel& mujoco, const Cl
     // admissible (the region may admit only a tiny part of a long move), then bisect between it
     // and its double.
     double fraction = 1;
-    SetPointCheck best = check(switched(state, r, target), target);
+    SetPointCheck best = check_at(switched(state, r, target), *target_equilibrium);
     const auto admits = [&](double f) {
       const Eigen::VectorXd candidate = r + f * (target - r);
       SetPointCheck c = check(switched(state, r, candidate), candidate);

@@ -83,6 +83,10 @@ class ReferenceGovernor {
   const PidController& controller() const { return controller_; }
 
  private:
+  // check() once x_d, the set point's proven base equilibrium (with the arm at the set point),
+  // is known: a schedule proves its target's once, not at every decision.
+  SetPointCheck check_at(const ClosedLoopState& s, const IntervalVectorX& x_d) const;
+
   const RobotModel& robot_;
   const RegionResult& region_;
   PidController controller_;
