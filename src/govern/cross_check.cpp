@@ -72,22 +72,17 @@ double settling(const MoveTrace& r, const Eigen::VectorXd& start, const Eigen::V
   return sum / static_cast<double>(target.size());
 }
 
+double or_nan(const std::optional<double>& v) { return v ? *v : std::nan(""); }
+
 // When every passive coordinate has settled within kBaseSettlingBand of x_p* (the latest of
 // them); NaN when one has not.
 double base_settling(const MoveTrace& r, const Eigen::VectorXd& x_p_star) {
   if (r.t.size() < 2 || !r.finite) return std::nan("");
-  double latest = 0;
-  for (Eigen::Index i = 0; i < x_p_star.size(); ++i) {
-    std::vector<double> x(r.x_p.size());
-    for (std::size_t k = 0; k < x.size(); ++k) x[k] = r.x_p[k][i];
-    const auto s = settling_time(r.t, x, x_p_star[i], kBaseSettlingBand);
-    if (!s) return std::nan("");
-    latest = std::fmax(latest, *s);
-  }
-  return latest;
+  std::vector<std::vector<double>> x(x_p_star.size(), std::vector<double>(r.x_p.size()));
+  for (std::size_t k = 0; k < r.x_p.size(); ++k)
+    for (Eigen::Index i = 0; i < x_p_star.size(); ++i) x[i][k] = r.x_p[k][i];
+  return or_nan(settling_time_of_all(r.t, x, {x_p_star.data(), static_cast<std::size_t>(x_p_star.size())}, kBaseSettlingBand));
 }
-
-double or_nan(const std::optional<double>& v) { return v ? *v : std::nan(""); }
 
 }  // namespace
 

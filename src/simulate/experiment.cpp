@@ -39,11 +39,10 @@ ScenarioResult score(const RobotModel& robot, const Scenario& scenario, const st
     for (const auto& s : trajectory) t.push_back(s.t);
     for (int j = 0; j < robot.n_active; ++j)
       r.joints.push_back(step_response(t, column(trajectory, np + j), scenario.initial.x[np + j], scenario.target[j]));
-    r.base_settling_time = t.front();
-    for (int i = 0; i < np && r.base_settling_time; ++i) {
-      const auto settled = settling_time(t, column(trajectory, i), r.passive_equilibrium[i], kBaseSettlingBand);
-      r.base_settling_time = settled ? std::optional(std::max(*r.base_settling_time, *settled)) : std::nullopt;
-    }
+    std::vector<std::vector<double>> base;
+    for (int i = 0; i < np; ++i) base.push_back(column(trajectory, i));
+    r.base_settling_time = settling_time_of_all(
+        t, base, {r.passive_equilibrium.data(), static_cast<std::size_t>(np)}, kBaseSettlingBand);
   }
   if (keep_every > 0)
     for (std::size_t k = 0; k < trajectory.size(); ++k)

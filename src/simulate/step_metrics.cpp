@@ -21,6 +21,16 @@ std::optional<double> settling_time(std::span<const double> t, std::span<const d
   return t[last_outside] + (t[last_outside + 1] - t[last_outside]) * (a - tolerance) / (a - b);
 }
 
+std::optional<double> settling_time_of_all(std::span<const double> t, const std::vector<std::vector<double>>& x,
+                                           std::span<const double> final, double tolerance) {
+  std::optional<double> latest = t.front();
+  for (std::size_t i = 0; i < x.size() && latest; ++i) {
+    const auto settled = settling_time(t, x[i], final[i], tolerance);
+    latest = settled ? std::optional(std::max(*latest, *settled)) : std::nullopt;
+  }
+  return latest;
+}
+
 StepResponse step_response(std::span<const double> t, std::span<const double> x, double start, double target,
                            double band) {
   if (t.size() != x.size() || t.size() < 2) throw std::invalid_argument("step_response: need >= 2 samples of t and x");

@@ -10,6 +10,7 @@
 
 #include <optional>
 #include <span>
+#include <vector>
 
 namespace fbv {
 
@@ -24,6 +25,10 @@ inline constexpr double kSettlingBand = 0.02;
 // The first time after which |x - final| stays within `tolerance`, interpolated linearly between
 // samples; none if the last sample is outside. t and x as for step_response.
 std::optional<double> settling_time(std::span<const double> t, std::span<const double> x, double final, double tolerance);
+// The latest of the settling times of the series x[i] towards final[i] (t.front() if all start
+// settled): when every one of them has settled; none if one has not.
+std::optional<double> settling_time_of_all(std::span<const double> t, const std::vector<std::vector<double>>& x,
+                                           std::span<const double> final, double tolerance);
 
 // Throws std::invalid_argument if the step is zero, the sizes differ or there are fewer than
 // two samples.
